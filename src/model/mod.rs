@@ -1,0 +1,286 @@
+//! Pure physics of the Arm26 plant: no `unsafe`, no I/O, no FMI types.
+//!
+//! Pipeline of one evaluation (what reads what):
+//! 1. `skeleton::Pose` from the joint angles θ;
+//! 2. `path::solve` per muscle: l_MTU, ∂l_MTU/∂θ, path points;
+//! 3. `activation::activity` per muscle: q from γ and l_CE;
+//! 4. `muscle::Mtu::evaluate` per muscle: l̇_CE and element forces from l_MTU, l̇_MTU, l_CE, q;
+//! 5. `skeleton::Skeleton::accelerations`: θ̈ from the muscle, external and damping torques.
+//!
+//! The state vector (see [`state`]) holds θ, θ̇, l_CE and γ; everything else is derived.
+
+pub mod activation;
+pub mod equilibrium;
+pub mod error;
+pub mod muscle;
+pub mod params;
+pub mod path;
+pub mod skeleton;
+
+pub use error::{ModelError, StepFailure};
+pub use muscle::{Mtu, MtuForces};
+pub use params::*;
+pub use path::PathState;
+pub use skeleton::{Pose, Skeleton, Vec2};
+
+/// Layout of the state vector.
+pub mod state {
+    use super::params::{N_JOINTS, N_MUSCLES};
+    /// Number of states: θ (2), θ̇ (2), l_CE (6), γ (6).
+    pub const N: usize = 2 * N_JOINTS + 2 * N_MUSCLES;
+    /// Index of θ_s; θ_e follows [rad].
+    pub const THETA: usize = 0;
+    /// Index of θ̇_s; θ̇_e follows [rad/s].
+    pub const OMEGA: usize = 2;
+    /// Index of the first l_CE [m].
+    pub const L_CE: usize = 4;
+    /// Index of the first γ [–].
+    pub const GAMMA: usize = 10;
+}
+
+/// A state vector (layout in [`state`]).
+pub type State = [f64; state::N];
+
+/// The inputs of the plant, held constant over an integration interval.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    /// Muscle stimulations u ∈ [0, 1] (already clamped, paper eq. 1) [–].
+    pub stimulation: [f64; N_MUSCLES],
+    /// External torque on each joint, flexion positive [N m].
+    pub external_torque: [f64; N_JOINTS],
+    /// Extra viscous damping on each joint, τ = −b θ̇ [N m s/rad].
+    pub extra_damping: [f64; N_JOINTS],
+    /// Extra rotational inertia carried by the upper arm and the forearm [kg m²].
+    pub extra_inertia: [f64; N_JOINTS],
+}
+
+/// Everything about one muscle at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MuscleState {
+    /// Stimulation u [–].
+    pub stimulation: f64,
+    /// Hatze γ [–].
+    pub gamma: f64,
+    /// Activity q [–].
+    pub activation: f64,
+    /// CE length [m].
+    pub l_ce: f64,
+    /// MTU length [m].
+    pub l_mtu: f64,
+    /// MTU lengthening velocity l̇_MTU [m/s].
+    pub v_mtu: f64,
+    /// Element forces and l̇_CE.
+    pub forces: MtuForces,
+    /// Moment arms r_j = −∂l_MTU/∂θ_j, positive where the muscle flexes the joint [m].
+    pub moment_arm: [f64; N_JOINTS],
+    /// Path geometry.
+    pub path: PathState,
+    /// Contact force of the muscle on the bone at each ellipse, world (x, z) [N].
+    pub contact_force: [Vec2; N_ELLIPSES],
+}
+
+/// Everything about the plant at one instant (derived from state and inputs).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Evaluation {
+    /// Per muscle.
+    pub muscles: [MuscleState; N_MUSCLES],
+    /// Joint angles θ, flexion positive [rad].
+    pub angle: [f64; N_JOINTS],
+    /// Joint velocities [rad/s].
+    pub velocity: [f64; N_JOINTS],
+    /// Joint accelerations [rad/s²].
+    pub acceleration: [f64; N_JOINTS],
+    /// Net muscle torque on each joint, flexion positive [N m].
+    pub muscle_torque: [f64; N_JOINTS],
+    /// Net torque on each joint from muscles, external input and damping [N m].
+    pub applied_torque: [f64; N_JOINTS],
+    /// Joint constraint forces, world (x, z) [N]: on the upper arm from the thorax
+    /// (shoulder), on the forearm from the upper arm (elbow).
+    pub constraint_force: [Vec2; N_JOINTS],
+    /// Net muscle force on the upper arm and on the forearm, world (x, z) [N].
+    pub muscle_force_on_segment: [Vec2; N_JOINTS],
+}
+
+/// The constant plant: validated parameters and derived constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Arm26 {
+    params: ArmParams,
+    mtu: [Mtu; N_MUSCLES],
+    skeleton: Skeleton,
+}
+
+impl Arm26 {
+    /// Builds the plant after checking every parameter.
+    pub fn new(params: ArmParams) -> Result<Self, ModelError> {
+        params.validate()?;
+        let skeleton = Skeleton::new(params.skeleton);
+        if !skeleton.inertia_is_positive(params.skeleton.added_inertia) {
+            return Err(ModelError::parameter(
+                "skeleton",
+                "added_inertia",
+                params.skeleton.added_inertia[1],
+                "total inertia must stay positive",
+            ));
+        }
+        let mtu = core::array::from_fn(|i| Mtu::new(params.muscles[i].mtu));
+        Ok(Self { params, mtu, skeleton })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &ArmParams {
+        &self.params
+    }
+
+    /// The MTU of muscle `i` with its derived constants.
+    pub fn mtu(&self, i: usize) -> &Mtu {
+        &self.mtu[i]
+    }
+
+    /// The skeleton with its derived constants.
+    pub fn skeleton(&self) -> &Skeleton {
+        &self.skeleton
+    }
+
+    /// Total inertia additions (parameters + inputs) on upper arm and forearm [kg m²].
+    #[inline]
+    pub fn total_added_inertia(&self, u: &Inputs) -> [f64; N_JOINTS] {
+        let a = self.params.skeleton.added_inertia;
+        [a[0] + u.extra_inertia[0], a[1] + u.extra_inertia[1]]
+    }
+
+    /// Whether the inputs keep the total inertia positive.
+    pub fn inputs_admissible(&self, u: &Inputs) -> bool {
+        self.skeleton.inertia_is_positive(self.total_added_inertia(u))
+    }
+
+    /// Joint angles of the state, with the shoulder held at its locked angle if locked.
+    #[inline]
+    fn angles(&self, x: &State) -> [f64; 2] {
+        let theta_s =
+            if self.params.options.shoulder_locked { self.params.options.shoulder_angle } else { x[0] };
+        [theta_s, x[state::THETA + 1]]
+    }
+
+    #[inline]
+    fn velocities(&self, x: &State) -> [f64; 2] {
+        let w_s = if self.params.options.shoulder_locked { 0.0 } else { x[state::OMEGA] };
+        [w_s, x[state::OMEGA + 1]]
+    }
+
+    /// Damping, external and muscle torques summed [N m].
+    #[inline]
+    fn applied(&self, u: &Inputs, omega: [f64; 2], muscle: [f64; 2]) -> [f64; 2] {
+        let b = self.params.skeleton.joint_damping;
+        core::array::from_fn(|j| {
+            muscle[j] + u.external_torque[j] - (b[j] + u.extra_damping[j]) * omega[j]
+        })
+    }
+
+    /// The right-hand side ẋ = f(x, u). Returns false when the state is unphysical
+    /// (non-positive fibre length) or the result is not finite.
+    pub fn derivatives(&self, x: &State, u: &Inputs, dx: &mut State) -> bool {
+        let theta = self.angles(x);
+        let omega = self.velocities(x);
+        let opts = &self.params.options;
+        let mut tau_mus = [0.0; 2];
+        *dx = [0.0; state::N];
+        if opts.muscles {
+            let pose = Pose::new(&self.params.skeleton, theta);
+            for i in 0..N_MUSCLES {
+                let mp = &self.params.muscles[i];
+                let l_ce = x[state::L_CE + i];
+                if !(l_ce > 0.0) {
+                    return false;
+                }
+                let gamma = x[state::GAMMA + i];
+                let path = path::solve(&mp.path, &pose);
+                let v_mtu = path.dlength[0] * omega[0] + path.dlength[1] * omega[1];
+                let q = activation::activity(&mp.activation, gamma, l_ce / mp.mtu.l_ce_opt);
+                let f = self.mtu[i].evaluate(path.length, v_mtu, l_ce, q);
+                tau_mus[0] -= f.f_mtu * path.dlength[0];
+                tau_mus[1] -= f.f_mtu * path.dlength[1];
+                dx[state::L_CE + i] = f.v_ce;
+                dx[state::GAMMA + i] = activation::gamma_dot(&mp.activation, u.stimulation[i], gamma);
+            }
+        }
+        let tau = self.applied(u, omega, tau_mus);
+        let alpha = self.skeleton.accelerations(
+            theta,
+            omega,
+            tau,
+            self.total_added_inertia(u),
+            opts.gravity,
+            opts.shoulder_locked,
+        );
+        dx[state::THETA] = omega[0];
+        dx[state::THETA + 1] = omega[1];
+        dx[state::OMEGA] = alpha[0];
+        dx[state::OMEGA + 1] = alpha[1];
+        dx.iter().all(|v| v.is_finite())
+    }
+
+    /// Every derived quantity at state `x` with inputs `u`.
+    pub fn evaluate(&self, x: &State, u: &Inputs) -> Evaluation {
+        let theta = self.angles(x);
+        let omega = self.velocities(x);
+        let opts = &self.params.options;
+        let pose = Pose::new(&self.params.skeleton, theta);
+        let mut ev = Evaluation { angle: theta, velocity: omega, ..Default::default() };
+        let mut seg_force = [[0.0; 2]; 2];
+        for i in 0..N_MUSCLES {
+            let mp = &self.params.muscles[i];
+            let l_ce = x[state::L_CE + i];
+            let gamma = x[state::GAMMA + i];
+            let path = path::solve(&mp.path, &pose);
+            let v_mtu = path.dlength[0] * omega[0] + path.dlength[1] * omega[1];
+            let q = activation::activity(&mp.activation, gamma, l_ce / mp.mtu.l_ce_opt);
+            let forces = if opts.muscles {
+                self.mtu[i].evaluate(path.length, v_mtu, l_ce, q)
+            } else {
+                MtuForces { f_isom: self.mtu[i].f_isom(l_ce), ..Default::default() }
+            };
+            let f = forces.f_mtu;
+            ev.muscle_torque[0] -= f * path.dlength[0];
+            ev.muscle_torque[1] -= f * path.dlength[1];
+            let bodies = [
+                mp.path.origin.body,
+                mp.path.ellipses[0].body,
+                mp.path.ellipses[1].body,
+                mp.path.insertion.body,
+            ];
+            for (k, body) in bodies.iter().enumerate() {
+                let seg = match body {
+                    Body::Thorax => continue,
+                    Body::UpperArm => 0,
+                    Body::Forearm => 1,
+                };
+                seg_force[seg] = skeleton::add(seg_force[seg], path.point_force(k, f));
+            }
+            ev.muscles[i] = MuscleState {
+                stimulation: u.stimulation[i],
+                gamma,
+                activation: q,
+                l_ce,
+                l_mtu: path.length,
+                v_mtu,
+                forces,
+                moment_arm: [-path.dlength[0], -path.dlength[1]],
+                contact_force: path.contact_forces(f),
+                path,
+            };
+        }
+        ev.applied_torque = self.applied(u, omega, ev.muscle_torque);
+        ev.acceleration = self.skeleton.accelerations(
+            theta,
+            omega,
+            ev.applied_torque,
+            self.total_added_inertia(u),
+            opts.gravity,
+            opts.shoulder_locked,
+        );
+        let com_acc = self.skeleton.com_accelerations(&pose, omega, ev.acceleration);
+        ev.constraint_force = self.skeleton.constraint_forces(com_acc, seg_force, opts.gravity);
+        ev.muscle_force_on_segment = seg_force;
+        ev
+    }
+}

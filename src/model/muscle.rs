@@ -1,0 +1,192 @@
+//! Hill-type muscle–tendon unit of Haeufle et al. (2014, J Biomech 47:1531), with serial
+//! damping: contractile element (CE) ∥ parallel elastic element (PEE), in series with
+//! [serial elastic element (SEE) ∥ serial damping element (SDE)]. Model-spec §1.
+//!
+//! Inputs: MTU length l_MTU [m], its rate l̇_MTU [m/s], the state l_CE [m] and the
+//! activity q [–] from `activation.rs`. Outputs: l̇_CE [m/s] from the closed-form solution
+//! of the force balance (spec §1.6), and every element force [N].
+//!
+//! Departures:
+//! - The two roots of the quadratic in l̇_CE are evaluated in the cancellation-safe form
+//!   (`2 C0 / (−C1 ± √D)` where `−C1 ∓ √D` would cancel); the reference MATLAB evaluates
+//!   the textbook form. Both agree to rounding where the textbook form is accurate, and the
+//!   safe form stays finite as C2 → 0.
+//! - `q F_isom` in the eccentric constant B_rel,e is bounded below by 1e-300 so an
+//!   underflowing F_isom at absurd lengths cannot divide by zero.
+//! - A negative discriminant gives l̇_CE = 0, as in the reference code (spec §1.6 step 3).
+
+use super::params::MtuParams;
+
+/// `x^e` with the exponents of the standard sets done without `powf` (faster, and exact
+/// for the integer ones). `x` must be ≥ 0.
+#[inline]
+pub(crate) fn pow_fast(x: f64, e: f64) -> f64 {
+    if e == 1.5 {
+        x * x.sqrt()
+    } else if e == 2.5 {
+        x * x * x.sqrt()
+    } else if e == 3.0 {
+        x * x * x
+    } else if e == 2.0 {
+        x * x
+    } else {
+        x.powf(e)
+    }
+}
+
+/// A muscle–tendon unit: its parameters with the derived constants of spec §1.2–1.5.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mtu {
+    /// The parameters it was built from.
+    pub params: MtuParams,
+    /// PEE rest length l_PEE,0 = L_PEE,0 · l_CE,opt [m].
+    pub l_pee0: f64,
+    /// PEE stiffness K_PEE [N/m^ν_PEE].
+    pub k_pee: f64,
+    /// End of the SEE toe region l_SEE,nll = (1 + ΔU_SEE,nll) l_SEE,0 [m].
+    pub l_see_nll: f64,
+    /// SEE toe exponent ν_SEE = ΔU_SEE,nll / ΔU_SEE,l [–].
+    pub nu_see: f64,
+    /// SEE toe stiffness K_SEE,nl [N/m^ν_SEE].
+    pub k_see_nl: f64,
+    /// SEE linear stiffness K_SEE,l [N/m].
+    pub k_see_l: f64,
+    /// Maximum SDE damping d_SE,max [N s/m].
+    pub d_se_max: f64,
+}
+
+/// Every quantity of one MTU evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MtuForces {
+    /// CE contraction velocity l̇_CE (negative = shortening) [m/s].
+    pub v_ce: f64,
+    /// Isometric force–length factor F_isom [–].
+    pub f_isom: f64,
+    /// CE force [N].
+    pub f_ce: f64,
+    /// PEE force [N].
+    pub f_pee: f64,
+    /// SEE force [N].
+    pub f_see: f64,
+    /// SDE force [N].
+    pub f_sde: f64,
+    /// MTU force F_MTU = F_SEE + F_SDE [N].
+    pub f_mtu: f64,
+}
+
+impl Mtu {
+    /// Derives the constants of spec §1.2, §1.3 and §1.5 from the parameters.
+    pub fn new(p: MtuParams) -> Self {
+        let l_pee0 = p.l_pee0_rel * p.l_ce_opt;
+        let k_pee =
+            p.f_pee * p.f_max / (p.l_ce_opt * (p.delta_w_des + 1.0 - p.l_pee0_rel)).powf(p.nu_pee);
+        let l_see_nll = (1.0 + p.delta_u_see_nll) * p.l_see0;
+        let nu_see = p.delta_u_see_nll / p.delta_u_see_l;
+        let k_see_nl = p.delta_f_see0 / (p.delta_u_see_nll * p.l_see0).powf(nu_see);
+        let k_see_l = p.delta_f_see0 / (p.delta_u_see_l * p.l_see0);
+        let d_se_max = p.d_se * p.f_max * p.a_rel0 / (p.l_ce_opt * p.b_rel0);
+        Self { params: p, l_pee0, k_pee, l_see_nll, nu_see, k_see_nl, k_see_l, d_se_max }
+    }
+
+    /// Isometric force–length relation F_isom(l_CE) (spec §1.1) [–].
+    #[inline]
+    pub fn f_isom(&self, l_ce: f64) -> f64 {
+        let p = &self.params;
+        let x = l_ce / p.l_ce_opt - 1.0;
+        let (w, nu) = if x >= 0.0 {
+            (p.delta_w_des, p.nu_ce_des)
+        } else {
+            (p.delta_w_asc, p.nu_ce_asc)
+        };
+        (-pow_fast((x / w).abs(), nu)).exp()
+    }
+
+    /// PEE force F_PEE(l_CE) (spec §1.2) [N].
+    #[inline]
+    pub fn f_pee(&self, l_ce: f64) -> f64 {
+        if l_ce >= self.l_pee0 {
+            self.k_pee * pow_fast(l_ce - self.l_pee0, self.params.nu_pee)
+        } else {
+            0.0
+        }
+    }
+
+    /// SEE force F_SEE(l_SEE) (spec §1.3) [N]; zero while the tendon is slack.
+    #[inline]
+    pub fn f_see(&self, l_see: f64) -> f64 {
+        let l0 = self.params.l_see0;
+        if l_see <= l0 {
+            0.0
+        } else if l_see < self.l_see_nll {
+            self.k_see_nl * pow_fast(l_see - l0, self.nu_see)
+        } else {
+            self.params.delta_f_see0 + self.k_see_l * (l_see - self.l_see_nll)
+        }
+    }
+
+    /// Solves the force balance for l̇_CE and returns every element force (spec §1.4–1.6).
+    ///
+    /// `l_mtu` [m], `dl_mtu` = l̇_MTU [m/s], `l_ce` [m], `q` = activity [–] (≥ q0 > 0).
+    pub fn evaluate(&self, l_mtu: f64, dl_mtu: f64, l_ce: f64, q: f64) -> MtuForces {
+        let p = &self.params;
+        let f_max = p.f_max;
+        let l_opt = p.l_ce_opt;
+        let f_isom = self.f_isom(l_ce);
+        let f_pee = self.f_pee(l_ce);
+        let f_see = self.f_see((l_mtu - l_ce).abs());
+        let w = dl_mtu;
+        let qf = q * f_isom;
+        let pee_rel = f_pee / f_max;
+
+        // concentric Hill constants (spec §1.4)
+        let l_a = if l_ce < l_opt { 1.0 } else { f_isom };
+        let a_rel = l_a * p.a_rel0 * (1.0 + 3.0 * q) / 4.0;
+        let b_rel = p.b_rel0 * (3.0 + 4.0 * q) / 7.0;
+
+        // coefficients of C2 v² + C1 v + C0 = 0 (spec §1.6)
+        let coefficients = |a: f64, b: f64| {
+            let d0 = l_opt * b * self.d_se_max * (p.r_se + (1.0 - p.r_se) * (qf + pee_rel));
+            let c2 = self.d_se_max * (p.r_se - (a - pee_rel) * (1.0 - p.r_se));
+            let c1 = -c2 * w - d0 - f_see + f_pee - f_max * a;
+            let c0 = d0 * w + l_opt * b * (f_see - f_pee - f_max * qf);
+            (c2, c1, c0)
+        };
+
+        let (c2, c1, c0) = coefficients(a_rel, b_rel);
+        let (mut a, mut b) = (a_rel, b_rel);
+        let mut v = root(c2, c1, c0, false);
+        if v > 0.0 {
+            // eccentric branch: constants from the concentric ones (spec §1.4)
+            b = b_rel * (1.0 - p.f_e) / (p.s_e * (1.0 + a_rel / qf.max(1e-300)));
+            a = -p.f_e * qf;
+            let (c2, c1, c0) = coefficients(a, b);
+            v = root(c2, c1, c0, true);
+        }
+        let f_ce = f_max * ((qf + a) / (1.0 - v / (l_opt * b)) - a);
+        let f_sde = self.d_se_max * ((1.0 - p.r_se) * (f_ce + f_pee) / f_max + p.r_se) * (w - v);
+        MtuForces { v_ce: v, f_isom, f_ce, f_pee, f_see, f_sde, f_mtu: f_see + f_sde }
+    }
+}
+
+/// Root of c2 v² + c1 v + c0 = 0: `(−c1 − √D)/(2 c2)` (`plus = false`) or
+/// `(−c1 + √D)/(2 c2)` (`plus = true`), in a form without cancellation; 0 when D < 0.
+#[inline]
+fn root(c2: f64, c1: f64, c0: f64, plus: bool) -> f64 {
+    let disc = c1 * c1 - 4.0 * c2 * c0;
+    if disc.is_nan() || disc < 0.0 {
+        return 0.0;
+    }
+    // big = −(c1 + sign(c1)·√D)/2 never cancels. For c1 ≥ 0 it is the numerator of the
+    // minus root (minus = big/c2, plus = c0/big); for c1 < 0 that of the plus root.
+    let sq = disc.sqrt();
+    let big = if c1 >= 0.0 { -0.5 * (c1 + sq) } else { -0.5 * (c1 - sq) };
+    let over_c2 = plus != (c1 >= 0.0);
+    let den = if over_c2 { c2 } else { big };
+    if den == 0.0 {
+        0.0
+    } else if over_c2 {
+        big / c2
+    } else {
+        c0 / big
+    }
+}

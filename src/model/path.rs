@@ -1,0 +1,197 @@
+//! Muscle paths with via-ellipses after Hammer et al. (2019). Model-spec §4.
+//!
+//! Every Arm26 ellipse has an out-of-plane semi-axis G of ≤ 0.1 mm and its in-plane
+//! semi-axis H in the movement plane, so in the plane each ring is a straight slot from
+//! `r` to `r + 2 R_y(α) H` (spec §4.2). The muscle line runs origin → slot 1 → slot 2 →
+//! insertion and takes the shortest such polyline: with one parameter s_k ∈ [0, 1] per
+//! slot, l_MTU(θ) = min_s L(s, θ), a convex problem solved here to machine precision by a
+//! projected Newton iteration started from the closed-form one-slot solutions.
+//!
+//! Outputs for given joint angles: the four path points [m], l_MTU [m], its analytic
+//! derivative ∂l_MTU/∂θ_j [m/rad] (by the envelope theorem, the partial derivative at the
+//! optimal, body-fixed slot points), and the unit vectors of the three segments, from which
+//! `Path::contact_forces` gives the muscle–bone contact force at each ellipse (spec §4.5):
+//! F_c = F_MTU (ê_A + ê_B), the force the muscle presses onto the ellipse's bone.
+//!
+//! Departures:
+//! - The 2-D slot replaces the 3-D ring; the spec (§4.2) shows it reproduces the group's
+//!   logged l_MTU to < 4e-10 m, and to ≈3e-16 m on the shipped samples.
+//! - An ellipse counts as active when its deflection point sits at an end of its slot;
+//!   in the interior the path passes straight through and the contact force is exactly 0.
+
+use super::params::{PathParams, N_ELLIPSES, N_JOINTS};
+use super::skeleton::{add, dot, norm, perp, scale, sub, Pose, Vec2};
+
+/// Number of points of a path (origin, two deflection points, insertion).
+pub const N_POINTS: usize = N_ELLIPSES + 2;
+
+/// The geometry of one muscle path at one pose.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PathState {
+    /// Slot parameters s_k ∈ [0, 1] of the deflection points [–].
+    pub s: [f64; N_ELLIPSES],
+    /// World positions of origin, deflection points and insertion [m].
+    pub points: [Vec2; N_POINTS],
+    /// Unit vectors of the three segments, each from its proximal to its distal point [–].
+    pub units: [Vec2; N_POINTS - 1],
+    /// MTU length l_MTU [m].
+    pub length: f64,
+    /// ∂l_MTU/∂θ_j for the shoulder and elbow [m/rad]; the moment arm is its negative.
+    pub dlength: [f64; N_JOINTS],
+}
+
+impl PathState {
+    /// Whether the deflection point of ellipse `k` lies at an end of its slot.
+    pub fn is_active(&self, k: usize) -> bool {
+        self.s[k] <= 0.0 || self.s[k] >= 1.0
+    }
+
+    /// Contact force of each ellipse on its bone for MTU force `f_mtu` [N] (zero when the
+    /// ellipse is inactive).
+    pub fn contact_forces(&self, f_mtu: f64) -> [Vec2; N_ELLIPSES] {
+        core::array::from_fn(|k| {
+            if self.is_active(k) {
+                // ê toward the previous point is −units[k], toward the next units[k+1]
+                scale(sub(self.units[k + 1], self.units[k]), f_mtu)
+            } else {
+                [0.0, 0.0]
+            }
+        })
+    }
+
+    /// Force the muscle exerts at path point `i` [N]: pulls toward its neighbours.
+    pub fn point_force(&self, i: usize, f_mtu: f64) -> Vec2 {
+        let toward_prev = if i > 0 { scale(self.units[i - 1], -1.0) } else { [0.0, 0.0] };
+        let toward_next = if i + 1 < N_POINTS { self.units[i] } else { [0.0, 0.0] };
+        scale(add(toward_prev, toward_next), f_mtu)
+    }
+}
+
+/// Computes the shortest path of `path` at `pose`.
+pub fn solve(path: &PathParams, pose: &Pose) -> PathState {
+    let a = pose.world(path.origin.body, path.origin.p);
+    let b = pose.world(path.insertion.body, path.insertion.p);
+    let e = &path.ellipses;
+    let c = [pose.world(e[0].body, e[0].r), pose.world(e[1].body, e[1].r)];
+    let d = [pose.direction(e[0].body, e[0].slot()), pose.direction(e[1].body, e[1].slot())];
+    let s = shortest(a, c, d, b);
+    let points = [a, add(c[0], scale(d[0], s[0])), add(c[1], scale(d[1], s[1])), b];
+    let mut units = [[0.0; 2]; N_POINTS - 1];
+    let mut length = 0.0;
+    for k in 0..N_POINTS - 1 {
+        let v = sub(points[k + 1], points[k]);
+        let l = norm(v);
+        length += l;
+        units[k] = if l > 0.0 { scale(v, 1.0 / l) } else { [0.0, 0.0] };
+    }
+    // envelope theorem: dl/dθ at fixed, body-fixed points
+    let bodies = [path.origin.body, e[0].body, e[1].body, path.insertion.body];
+    let jac: [[Vec2; N_JOINTS]; N_POINTS] =
+        core::array::from_fn(|i| pose.jacobian(bodies[i], points[i]));
+    let mut dlength = [0.0; N_JOINTS];
+    for (j, dl) in dlength.iter_mut().enumerate() {
+        for k in 0..N_POINTS - 1 {
+            *dl += dot(units[k], sub(jac[k + 1][j], jac[k][j]));
+        }
+    }
+    PathState { s, points, units, length, dlength }
+}
+
+/// Total length of the polyline a → c0 + s0 d0 → c1 + s1 d1 → b [m].
+#[inline]
+fn total_length(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2, s: [f64; 2]) -> f64 {
+    let p0 = add(c[0], scale(d[0], s[0]));
+    let p1 = add(c[1], scale(d[1], s[1]));
+    norm(sub(p0, a)) + norm(sub(p1, p0)) + norm(sub(b, p1))
+}
+
+/// The point of the slot c + s d, s ∈ [0, 1], on the shortest path from `a` to `b` through it.
+#[inline]
+fn one_slot(a: Vec2, c: Vec2, d: Vec2, b: Vec2) -> f64 {
+    let dd = dot(d, d);
+    if dd == 0.0 {
+        return 0.5;
+    }
+    let n = perp(d);
+    let sa = dot(n, sub(a, c));
+    // reflect b to the other side of the slot's line if it lies on a's side
+    let sb = dot(n, sub(b, c));
+    let b2 = if sa * sb > 0.0 { sub(b, scale(n, 2.0 * sb / dd)) } else { b };
+    let sb2 = dot(n, sub(b2, c));
+    let den = sa - sb2;
+    let x = if den != 0.0 { add(a, scale(sub(b2, a), sa / den)) } else { a };
+    (dot(d, sub(x, c)) / dd).clamp(0.0, 1.0)
+}
+
+/// Slot parameters of the shortest path (projected Newton on a convex function of two
+/// variables in the unit box).
+fn shortest(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2) -> [f64; 2] {
+    let mid1 = add(c[1], scale(d[1], 0.5));
+    let s0 = one_slot(a, c[0], d[0], mid1);
+    let p0 = add(c[0], scale(d[0], s0));
+    let s1 = one_slot(p0, c[1], d[1], b);
+    let mut s = [s0, s1];
+    let mut len = total_length(a, c, d, b, s);
+    for _ in 0..50 {
+        let p0 = add(c[0], scale(d[0], s[0]));
+        let p1 = add(c[1], scale(d[1], s[1]));
+        let v = [sub(p0, a), sub(p1, p0), sub(b, p1)];
+        let l = [norm(v[0]), norm(v[1]), norm(v[2])];
+        if l.iter().any(|&x| x == 0.0) {
+            break;
+        }
+        let u = [scale(v[0], 1.0 / l[0]), scale(v[1], 1.0 / l[1]), scale(v[2], 1.0 / l[2])];
+        let g = [dot(d[0], sub(u[0], u[1])), dot(d[1], sub(u[1], u[2]))];
+        // Hessian: (I − u uᵀ)/l = n nᵀ/l in the plane
+        let n = [perp(u[0]), perp(u[1]), perp(u[2])];
+        let dn = |k: usize, i: usize| dot(d[k], n[i]);
+        let h00 = dn(0, 0).powi(2) / l[0] + dn(0, 1).powi(2) / l[1];
+        let h11 = dn(1, 1).powi(2) / l[1] + dn(1, 2).powi(2) / l[2];
+        let h01 = -dn(0, 1) * dn(1, 1) / l[1];
+        // active bounds: at a bound with the gradient pushing outward
+        let fixed = [
+            (s[0] <= 0.0 && g[0] > 0.0) || (s[0] >= 1.0 && g[0] < 0.0),
+            (s[1] <= 0.0 && g[1] > 0.0) || (s[1] >= 1.0 && g[1] < 0.0),
+        ];
+        let newton1 = |gi: f64, hii: f64| {
+            if hii > 0.0 {
+                gi / hii
+            } else {
+                gi.signum() * 2.0
+            }
+        };
+        let step = match fixed {
+            [true, true] => break,
+            [true, false] => [0.0, newton1(g[1], h11)],
+            [false, true] => [newton1(g[0], h00), 0.0],
+            [false, false] => {
+                let det = h00 * h11 - h01 * h01;
+                if det > 1e-12 * h00 * h11 && det > 0.0 {
+                    [(h11 * g[0] - h01 * g[1]) / det, (h00 * g[1] - h01 * g[0]) / det]
+                } else {
+                    [newton1(g[0], h00), newton1(g[1], h11)]
+                }
+            }
+        };
+        // projected step with backtracking on the length
+        let mut t = 1.0;
+        let mut accepted = None;
+        for _ in 0..40 {
+            let trial = [(s[0] - t * step[0]).clamp(0.0, 1.0), (s[1] - t * step[1]).clamp(0.0, 1.0)];
+            let lt = total_length(a, c, d, b, trial);
+            if lt <= len {
+                accepted = Some((trial, lt));
+                break;
+            }
+            t *= 0.5;
+        }
+        let Some((trial, lt)) = accepted else { break };
+        let moved = (trial[0] - s[0]).abs().max((trial[1] - s[1]).abs());
+        s = trial;
+        len = lt;
+        if moved <= 1e-14 {
+            break;
+        }
+    }
+    s
+}

@@ -1,0 +1,253 @@
+//! The plant as one value: the constant model, the state, the inputs held constant between
+//! calls (zero-order hold), and the integrator. `step_to(t)` advances to `t` exactly;
+//! outputs are derived from the state on demand, never cached.
+//!
+//! A call either reaches its end time or leaves the simulation exactly as it was before
+//! the call and returns an error naming the time and the cause.
+
+use crate::model::{
+    state, Arm26, Evaluation, Inputs, ModelError, State, StepFailure, MUSCLE_NAMES, N_JOINTS,
+    N_MUSCLES,
+};
+use crate::solver::{self, Control, Outcome, Stats};
+
+/// Where a simulation starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InitialConditions {
+    /// Joint angles (shoulder, elbow), flexion positive [rad]. The shoulder entry is
+    /// ignored when the shoulder is locked.
+    pub angles: [f64; N_JOINTS],
+    /// Joint velocities [rad/s].
+    pub velocities: [f64; N_JOINTS],
+    /// Stimulations at t = 0; each muscle starts at its static fibre length with γ = u [–].
+    pub stimulation: [f64; N_MUSCLES],
+}
+
+/// A running simulation of the plant. `Send + Clone`.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    model: Arm26,
+    x: State,
+    t: f64,
+    inputs: Inputs,
+    control: Control,
+    h: f64,
+    stats: Stats,
+}
+
+const JOINT_INPUTS: [[&str; 2]; 3] = [
+    ["external_torque_shoulder", "external_torque_elbow"],
+    ["extra_damping_shoulder", "extra_damping_elbow"],
+    ["extra_inertia_shoulder", "extra_inertia_elbow"],
+];
+
+impl Simulation {
+    /// Starts at rest in the fibre-length equilibrium of `init` at t = 0, with the
+    /// stimulation of `init` as the held input.
+    pub fn new(model: Arm26, init: &InitialConditions) -> Result<Self, ModelError> {
+        let x = model.initial_state(init.angles, init.velocities, init.stimulation)?;
+        let inputs = Inputs { stimulation: init.stimulation, ..Default::default() };
+        Ok(Self { model, x, t: 0.0, inputs, control: Control::default(), h: 0.0, stats: Stats::default() })
+    }
+
+    /// The constant model.
+    pub fn model(&self) -> &Arm26 {
+        &self.model
+    }
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+    /// Current state vector (layout in [`crate::model::state`]).
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+    /// The held inputs.
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+    /// Integrator settings.
+    pub fn control(&self) -> &Control {
+        &self.control
+    }
+    /// Work counters since construction.
+    pub fn stats(&self) -> &Stats {
+        &self.stats
+    }
+
+    /// Replaces the integrator settings after checking them.
+    pub fn set_control(&mut self, control: Control) -> Result<(), ModelError> {
+        if !(control.rtol.is_finite() && control.rtol > 0.0 && control.rtol < 1.0) {
+            return Err(ModelError::input("tolerance", control.rtol, "must be in (0, 1)"));
+        }
+        if !(control.atol.is_finite() && control.atol > 0.0) {
+            return Err(ModelError::input("absolute_tolerance", control.atol, "must be > 0"));
+        }
+        if !(control.h_max > 0.0) {
+            return Err(ModelError::input("max_step", control.h_max, "must be > 0"));
+        }
+        self.control = control;
+        Ok(())
+    }
+
+    /// Sets the state directly (e.g. restoring a saved one) at time `t` [s].
+    pub fn set_state(&mut self, t: f64, x: State) -> Result<(), ModelError> {
+        if !t.is_finite() {
+            return Err(ModelError::input("time", t, "must be finite"));
+        }
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(ModelError::input("state", *v, "must be finite"));
+        }
+        self.t = t;
+        self.x = x;
+        self.h = 0.0;
+        Ok(())
+    }
+
+    /// Sets the stimulation of muscle `i`. Values outside [0, 1] are clamped (paper eq. 1);
+    /// returns whether that happened. NaN is refused and nothing changes.
+    pub fn set_stimulation(&mut self, i: usize, u: f64) -> Result<bool, ModelError> {
+        if u.is_nan() {
+            return Err(ModelError::input(MUSCLE_NAMES[i % N_MUSCLES], u, "stimulation must not be NaN"));
+        }
+        let c = u.clamp(0.0, 1.0);
+        self.inputs.stimulation[i] = c;
+        Ok(c != u)
+    }
+
+    /// Sets the external torque on joint `j` (0 shoulder, 1 elbow), flexion positive [N m].
+    pub fn set_external_torque(&mut self, j: usize, tau: f64) -> Result<(), ModelError> {
+        if !tau.is_finite() {
+            return Err(ModelError::input(JOINT_INPUTS[0][j % 2], tau, "must be finite"));
+        }
+        self.inputs.external_torque[j] = tau;
+        Ok(())
+    }
+
+    /// Sets the extra viscous damping on joint `j` [N m s/rad] (may be negative).
+    pub fn set_extra_damping(&mut self, j: usize, b: f64) -> Result<(), ModelError> {
+        if !b.is_finite() {
+            return Err(ModelError::input(JOINT_INPUTS[1][j % 2], b, "must be finite"));
+        }
+        self.inputs.extra_damping[j] = b;
+        Ok(())
+    }
+
+    /// Sets the extra inertia carried by segment `j` (0 upper arm, 1 forearm) [kg m²]. A
+    /// value that would make the total inertia non-positive is refused and nothing changes.
+    pub fn set_extra_inertia(&mut self, j: usize, di: f64) -> Result<(), ModelError> {
+        if !di.is_finite() {
+            return Err(ModelError::input(JOINT_INPUTS[2][j % 2], di, "must be finite"));
+        }
+        let mut trial = self.inputs;
+        trial.extra_inertia[j] = di;
+        if !self.model.inputs_admissible(&trial) {
+            return Err(ModelError::input(JOINT_INPUTS[2][j % 2], di, "total inertia must stay positive"));
+        }
+        self.inputs = trial;
+        Ok(())
+    }
+
+    /// Sets all inputs at once, with the checks of the single setters; on error nothing
+    /// changes. Returns whether any stimulation was clamped.
+    pub fn set_inputs(&mut self, inputs: &Inputs) -> Result<bool, ModelError> {
+        let mut trial = self.clone_inputs_only();
+        let mut clamped = false;
+        for i in 0..N_MUSCLES {
+            clamped |= trial.set_stimulation(i, inputs.stimulation[i])?;
+        }
+        for j in 0..N_JOINTS {
+            trial.set_external_torque(j, inputs.external_torque[j])?;
+            trial.set_extra_damping(j, inputs.extra_damping[j])?;
+        }
+        trial.inputs.extra_inertia = inputs.extra_inertia;
+        for j in 0..N_JOINTS {
+            if !inputs.extra_inertia[j].is_finite() {
+                return Err(ModelError::input(JOINT_INPUTS[2][j], inputs.extra_inertia[j], "must be finite"));
+            }
+        }
+        if !self.model.inputs_admissible(&trial.inputs) {
+            return Err(ModelError::input(
+                JOINT_INPUTS[2][1],
+                inputs.extra_inertia[1],
+                "total inertia must stay positive",
+            ));
+        }
+        self.inputs = trial.inputs;
+        Ok(clamped)
+    }
+
+    fn clone_inputs_only(&self) -> InputsCheck {
+        InputsCheck { inputs: self.inputs }
+    }
+
+    /// Advances to `t_end` [s] with the inputs held. On failure the simulation is left as
+    /// it was before the call.
+    pub fn step_to(&mut self, t_end: f64) -> Result<(), ModelError> {
+        if !t_end.is_finite() || t_end < self.t {
+            return Err(ModelError::StepFailed { time: self.t, cause: StepFailure::BadEndTime(t_end) });
+        }
+        if t_end == self.t {
+            return Ok(());
+        }
+        let (x0, t0, h0) = (self.x, self.t, self.h);
+        let model = &self.model;
+        let inputs = self.inputs;
+        let mut rhs = |y: &State, dy: &mut State| model.derivatives(y, &inputs, dy);
+        let out = solver::integrate(&mut rhs, &mut self.x, &mut self.t, t_end, &mut self.h, &self.control, &mut self.stats);
+        let cause = match out {
+            Outcome::Done => {
+                self.t = t_end;
+                return Ok(());
+            }
+            Outcome::Stiff | Outcome::NonFinite => StepFailure::NonFiniteState,
+            Outcome::Underflow(h) => StepFailure::StepSizeUnderflow(h),
+            Outcome::TooManySteps => StepFailure::TooManySteps(self.control.max_steps),
+        };
+        let failed_at = self.t;
+        self.x = x0;
+        self.t = t0;
+        self.h = h0;
+        Err(ModelError::StepFailed { time: failed_at, cause })
+    }
+
+    /// Every derived quantity at the current state and inputs.
+    pub fn evaluate(&self) -> Evaluation {
+        self.model.evaluate(&self.x, &self.inputs)
+    }
+
+    /// Elbow flexion angle [rad] (shortcut for the common output).
+    pub fn elbow_angle(&self) -> f64 {
+        self.x[state::THETA + 1]
+    }
+}
+
+/// The input setters applied to a copy, so `set_inputs` is all-or-nothing.
+struct InputsCheck {
+    inputs: Inputs,
+}
+
+impl InputsCheck {
+    fn set_stimulation(&mut self, i: usize, u: f64) -> Result<bool, ModelError> {
+        if u.is_nan() {
+            return Err(ModelError::input(MUSCLE_NAMES[i], u, "stimulation must not be NaN"));
+        }
+        let c = u.clamp(0.0, 1.0);
+        self.inputs.stimulation[i] = c;
+        Ok(c != u)
+    }
+    fn set_external_torque(&mut self, j: usize, v: f64) -> Result<(), ModelError> {
+        if !v.is_finite() {
+            return Err(ModelError::input(JOINT_INPUTS[0][j], v, "must be finite"));
+        }
+        self.inputs.external_torque[j] = v;
+        Ok(())
+    }
+    fn set_extra_damping(&mut self, j: usize, v: f64) -> Result<(), ModelError> {
+        if !v.is_finite() {
+            return Err(ModelError::input(JOINT_INPUTS[1][j], v, "must be finite"));
+        }
+        self.inputs.extra_damping[j] = v;
+        Ok(())
+    }
+}
