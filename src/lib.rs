@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod model;
+pub mod reference;
 pub mod simulation;
 pub mod solver;
 

@@ -53,8 +53,8 @@ pub struct Control {
 impl Default for Control {
     fn default() -> Self {
         Self {
-            rtol: 1e-5,
-            atol: 1e-8,
+            rtol: 1e-6,
+            atol: 1e-9,
             h_max: f64::INFINITY,
             h_min: 1e-14,
             max_steps: 200_000,
