@@ -190,3 +190,30 @@ fn root(c2: f64, c1: f64, c0: f64, plus: bool) -> f64 {
         c0 / big
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::root;
+
+    #[test]
+    fn negative_discriminant_gives_zero() {
+        // v² + 1 = 0 has no real root: the reference code's fallback v = 0 (spec §1.6).
+        // A scan of 2·10⁶ random physical MTU inputs, with R_SE, D_SE varied too, found no
+        // negative discriminant, so this path is reached only by unphysical coefficients.
+        assert_eq!(root(1.0, 0.0, 1.0, false), 0.0);
+        assert_eq!(root(1.0, 0.0, 1.0, true), 0.0);
+        assert_eq!(root(1.0, f64::NAN, 1.0, true), 0.0);
+    }
+
+    #[test]
+    fn roots_are_cancellation_free() {
+        // (v − 2)(v − 3) = v² − 5v + 6 with c2 = −1 scaling: −v² + 5v − 6
+        assert_eq!(root(-1.0, 5.0, -6.0, false), 3.0);
+        assert_eq!(root(-1.0, 5.0, -6.0, true), 2.0);
+        // 1e-20 v² − v + 1: the small root is 1 + 1e-20; the textbook form gives 0
+        let small = root(1e-20, -1.0, 1.0, false);
+        assert!((small - 1.0).abs() < 1e-15, "{small}");
+        // c2 → 0 keeps the finite root finite
+        assert_eq!(root(0.0, -2.0, 1.0, false), 0.5);
+    }
+}

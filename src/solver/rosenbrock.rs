@@ -158,8 +158,11 @@ impl<const N: usize> Lu<N> {
 
     /// Solves A x = b.
     fn solve(&self, mut b: [f64; N]) -> [f64; N] {
+        // the rows were swapped whole, so P is applied first, then L and U
         for k in 0..N {
             b.swap(k, self.piv[k]);
+        }
+        for k in 0..N {
             for i in k + 1..N {
                 b[i] -= self.a[i][k] * b[k];
             }
