@@ -89,7 +89,7 @@ fn corner(name: &str, params: ArmParams, schedule: impl Fn(f64) -> [f64; N_MUSCL
             assert!(a.state().iter().all(|v| v.is_finite()));
         }
         eprintln!("{name} {method:?}: worst {worst:e} rad, {:?}", a.stats());
-        let bound = if method == Method::Implicit { 1e-4 } else { 1e-5 };
+        let bound = 1e-5;
         assert!(worst <= bound, "{name} {method:?}: elbow error {worst:e} rad");
     }
 }

@@ -5,6 +5,11 @@
 
 use super::{Control, Outcome, Rhs, Stats};
 
+/// The method is of order 2 and its error estimate optimistic on this plant: it runs at
+/// this fraction of the requested tolerances so that its global error matches Dopri5's
+/// (measured on the stiff corners in `tests/integrator.rs`).
+const TIGHTER: f64 = 0.02;
+
 /// Advances `y` from `*t` toward `t_end`. Same contract as [`super::dopri5::integrate`].
 pub fn integrate<const N: usize>(
     f: &mut impl Rhs<N>,
@@ -102,7 +107,7 @@ pub fn integrate<const N: usize>(
         let mut err = 0.0;
         for i in 0..N {
             let e = hs / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
-            let sc = ctl.atol + ctl.rtol * y[i].abs().max(y_new[i].abs());
+            let sc = TIGHTER * (ctl.atol + ctl.rtol * y[i].abs().max(y_new[i].abs()));
             err += (e / sc) * (e / sc);
         }
         let err = (err / N as f64).sqrt();
