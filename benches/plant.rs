@@ -1,1 +1,89 @@
-fn main() {}
+//! Plant benchmarks: one right-hand-side evaluation, and the 1 s reference flexion at the
+//! default tolerance (switching only at the phase boundaries, and with a 1 ms input hold).
+//! Target (issue 2): the 1 s movement in ≤ 0.5 ms median on one core (≥ 2000× real time).
+
+use arm26::model::{state, Arm26, ArmParams, Inputs};
+use arm26::reference;
+use arm26::simulation::{InitialConditions, Simulation};
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+
+fn start() -> Simulation {
+    let model = Arm26::new(ArmParams::default()).expect("model");
+    let init = InitialConditions {
+        angles: reference::initial_angles(),
+        velocities: [0.0; 2],
+        stimulation: reference::PHASES[0],
+    };
+    Simulation::new(model, &init).expect("sim")
+}
+
+/// The reference flexion with input switches at the phase boundaries only.
+fn flexion(sim: &mut Simulation) {
+    let ends = [
+        reference::SWITCH_TIMES[0],
+        reference::SWITCH_TIMES[1],
+        reference::SWITCH_TIMES[2],
+        reference::DURATION,
+    ];
+    for (k, t) in ends.iter().enumerate() {
+        for (i, u) in reference::PHASES[k].iter().enumerate() {
+            let _ = sim.set_stimulation(i, *u);
+        }
+        sim.step_to(*t).expect("step");
+    }
+}
+
+/// The reference flexion with a 1 ms communication step (inputs re-set every step).
+fn flexion_1ms(sim: &mut Simulation) {
+    for k in 0..1000 {
+        let u = reference::stimulation(k as f64 * 1e-3);
+        for (i, v) in u.iter().enumerate() {
+            let _ = sim.set_stimulation(i, *v);
+        }
+        sim.step_to((k + 1) as f64 * 1e-3).expect("step");
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    let sim = start();
+    let model = sim.model().clone();
+    let x = *sim.state();
+    let u = Inputs {
+        stimulation: reference::PHASES[1],
+        ..Default::default()
+    };
+    let mut dx = [0.0; state::N];
+    c.bench_function("rhs", |b| {
+        b.iter(|| model.derivatives(black_box(&x), black_box(&u), &mut dx))
+    });
+
+    let mut probe = start();
+    flexion(&mut probe);
+    let mut probe_1ms = start();
+    flexion_1ms(&mut probe_1ms);
+    println!(
+        "reference flexion: {} RHS, {} steps ({} rejected); with 1 ms hold: {} RHS, {} steps",
+        probe.stats().rhs,
+        probe.stats().steps,
+        probe.stats().rejected,
+        probe_1ms.stats().rhs,
+        probe_1ms.stats().steps
+    );
+    c.bench_function("reference_flexion_1s", |b| {
+        b.iter(|| {
+            let mut s = sim.clone();
+            flexion(&mut s);
+            black_box(s.elbow_angle())
+        })
+    });
+    c.bench_function("reference_flexion_1s_1ms_hold", |b| {
+        b.iter(|| {
+            let mut s = sim.clone();
+            flexion_1ms(&mut s);
+            black_box(s.elbow_angle())
+        })
+    });
+}
+
+criterion_group!(plant, benches);
+criterion_main!(plant);

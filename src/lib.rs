@@ -10,6 +10,8 @@
 //! - [`simulation`]: the plant as one value that steps in time.
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
+// NaN-aware checks read `!(x > 0.0)` on purpose; index loops mirror the equations.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
 pub mod model;
 pub mod reference;

@@ -34,7 +34,10 @@ pub const PHASES: [[f64; N_MUSCLES]; 4] = [
 
 /// Initial joint angles [rad].
 pub fn initial_angles() -> [f64; N_JOINTS] {
-    [INITIAL_ANGLES_DEG[0].to_radians(), INITIAL_ANGLES_DEG[1].to_radians()]
+    [
+        INITIAL_ANGLES_DEG[0].to_radians(),
+        INITIAL_ANGLES_DEG[1].to_radians(),
+    ]
 }
 
 /// The stimulation held on the interval that starts at `t` [s] (left-closed phases).

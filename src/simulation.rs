@@ -46,8 +46,19 @@ impl Simulation {
     /// stimulation of `init` as the held input.
     pub fn new(model: Arm26, init: &InitialConditions) -> Result<Self, ModelError> {
         let x = model.initial_state(init.angles, init.velocities, init.stimulation)?;
-        let inputs = Inputs { stimulation: init.stimulation, ..Default::default() };
-        Ok(Self { model, x, t: 0.0, inputs, control: Control::default(), h: 0.0, stats: Stats::default() })
+        let inputs = Inputs {
+            stimulation: init.stimulation,
+            ..Default::default()
+        };
+        Ok(Self {
+            model,
+            x,
+            t: 0.0,
+            inputs,
+            control: Control::default(),
+            h: 0.0,
+            stats: Stats::default(),
+        })
     }
 
     /// The constant model.
@@ -78,10 +89,18 @@ impl Simulation {
     /// Replaces the integrator settings after checking them.
     pub fn set_control(&mut self, control: Control) -> Result<(), ModelError> {
         if !(control.rtol.is_finite() && control.rtol > 0.0 && control.rtol < 1.0) {
-            return Err(ModelError::input("tolerance", control.rtol, "must be in (0, 1)"));
+            return Err(ModelError::input(
+                "tolerance",
+                control.rtol,
+                "must be in (0, 1)",
+            ));
         }
         if !(control.atol.is_finite() && control.atol > 0.0) {
-            return Err(ModelError::input("absolute_tolerance", control.atol, "must be > 0"));
+            return Err(ModelError::input(
+                "absolute_tolerance",
+                control.atol,
+                "must be > 0",
+            ));
         }
         if !(control.h_max > 0.0) {
             return Err(ModelError::input("max_step", control.h_max, "must be > 0"));
@@ -108,7 +127,11 @@ impl Simulation {
     /// returns whether that happened. NaN is refused and nothing changes.
     pub fn set_stimulation(&mut self, i: usize, u: f64) -> Result<bool, ModelError> {
         if u.is_nan() {
-            return Err(ModelError::input(MUSCLE_NAMES[i % N_MUSCLES], u, "stimulation must not be NaN"));
+            return Err(ModelError::input(
+                MUSCLE_NAMES[i % N_MUSCLES],
+                u,
+                "stimulation must not be NaN",
+            ));
         }
         let c = u.clamp(0.0, 1.0);
         self.inputs.stimulation[i] = c;
@@ -118,7 +141,11 @@ impl Simulation {
     /// Sets the external torque on joint `j` (0 shoulder, 1 elbow), flexion positive [N m].
     pub fn set_external_torque(&mut self, j: usize, tau: f64) -> Result<(), ModelError> {
         if !tau.is_finite() {
-            return Err(ModelError::input(JOINT_INPUTS[0][j % 2], tau, "must be finite"));
+            return Err(ModelError::input(
+                JOINT_INPUTS[0][j % 2],
+                tau,
+                "must be finite",
+            ));
         }
         self.inputs.external_torque[j] = tau;
         Ok(())
@@ -127,7 +154,11 @@ impl Simulation {
     /// Sets the extra viscous damping on joint `j` [N m s/rad] (may be negative).
     pub fn set_extra_damping(&mut self, j: usize, b: f64) -> Result<(), ModelError> {
         if !b.is_finite() {
-            return Err(ModelError::input(JOINT_INPUTS[1][j % 2], b, "must be finite"));
+            return Err(ModelError::input(
+                JOINT_INPUTS[1][j % 2],
+                b,
+                "must be finite",
+            ));
         }
         self.inputs.extra_damping[j] = b;
         Ok(())
@@ -137,12 +168,20 @@ impl Simulation {
     /// value that would make the total inertia non-positive is refused and nothing changes.
     pub fn set_extra_inertia(&mut self, j: usize, di: f64) -> Result<(), ModelError> {
         if !di.is_finite() {
-            return Err(ModelError::input(JOINT_INPUTS[2][j % 2], di, "must be finite"));
+            return Err(ModelError::input(
+                JOINT_INPUTS[2][j % 2],
+                di,
+                "must be finite",
+            ));
         }
         let mut trial = self.inputs;
         trial.extra_inertia[j] = di;
         if !self.model.inputs_admissible(&trial) {
-            return Err(ModelError::input(JOINT_INPUTS[2][j % 2], di, "total inertia must stay positive"));
+            return Err(ModelError::input(
+                JOINT_INPUTS[2][j % 2],
+                di,
+                "total inertia must stay positive",
+            ));
         }
         self.inputs = trial;
         Ok(())
@@ -163,7 +202,11 @@ impl Simulation {
         trial.inputs.extra_inertia = inputs.extra_inertia;
         for j in 0..N_JOINTS {
             if !inputs.extra_inertia[j].is_finite() {
-                return Err(ModelError::input(JOINT_INPUTS[2][j], inputs.extra_inertia[j], "must be finite"));
+                return Err(ModelError::input(
+                    JOINT_INPUTS[2][j],
+                    inputs.extra_inertia[j],
+                    "must be finite",
+                ));
             }
         }
         if !self.model.inputs_admissible(&trial.inputs) {
@@ -178,14 +221,19 @@ impl Simulation {
     }
 
     fn clone_inputs_only(&self) -> InputsCheck {
-        InputsCheck { inputs: self.inputs }
+        InputsCheck {
+            inputs: self.inputs,
+        }
     }
 
     /// Advances to `t_end` [s] with the inputs held. On failure the simulation is left as
     /// it was before the call.
     pub fn step_to(&mut self, t_end: f64) -> Result<(), ModelError> {
         if !t_end.is_finite() || t_end < self.t {
-            return Err(ModelError::StepFailed { time: self.t, cause: StepFailure::BadEndTime(t_end) });
+            return Err(ModelError::StepFailed {
+                time: self.t,
+                cause: StepFailure::BadEndTime(t_end),
+            });
         }
         if t_end == self.t {
             return Ok(());
@@ -194,7 +242,15 @@ impl Simulation {
         let model = &self.model;
         let inputs = self.inputs;
         let mut rhs = |y: &State, dy: &mut State| model.derivatives(y, &inputs, dy);
-        let out = solver::integrate(&mut rhs, &mut self.x, &mut self.t, t_end, &mut self.h, &self.control, &mut self.stats);
+        let out = solver::integrate(
+            &mut rhs,
+            &mut self.x,
+            &mut self.t,
+            t_end,
+            &mut self.h,
+            &self.control,
+            &mut self.stats,
+        );
         let cause = match out {
             Outcome::Done => {
                 self.t = t_end;
@@ -208,7 +264,10 @@ impl Simulation {
         self.x = x0;
         self.t = t0;
         self.h = h0;
-        Err(ModelError::StepFailed { time: failed_at, cause })
+        Err(ModelError::StepFailed {
+            time: failed_at,
+            cause,
+        })
     }
 
     /// Every derived quantity at the current state and inputs.
@@ -230,7 +289,11 @@ struct InputsCheck {
 impl InputsCheck {
     fn set_stimulation(&mut self, i: usize, u: f64) -> Result<bool, ModelError> {
         if u.is_nan() {
-            return Err(ModelError::input(MUSCLE_NAMES[i], u, "stimulation must not be NaN"));
+            return Err(ModelError::input(
+                MUSCLE_NAMES[i],
+                u,
+                "stimulation must not be NaN",
+            ));
         }
         let c = u.clamp(0.0, 1.0);
         self.inputs.stimulation[i] = c;

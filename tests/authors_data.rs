@@ -26,7 +26,12 @@ fn mtu_samples_reproduce_v_ce_and_every_element_force() {
     for r in &rows {
         let i = muscle_index(r.s("muscle"));
         let mtu = Mtu::new(p.muscles[i].mtu);
-        let f = mtu.evaluate(r.f("l_MTU"), r.f("dot_l_MTU"), r.f("l_CE"), r.f("activation"));
+        let f = mtu.evaluate(
+            r.f("l_MTU"),
+            r.f("dot_l_MTU"),
+            r.f("l_CE"),
+            r.f("activation"),
+        );
         let what = |q: &str| format!("{} t={} {q}", r.s("muscle"), r.s("time"));
         // 1e-9 relative: to the value, or to the natural scale l_opt·B_rel0 [m/s], F_max [N]
         let v_scale = mtu.params.l_ce_opt * mtu.params.b_rel0;
@@ -40,7 +45,10 @@ fn mtu_samples_reproduce_v_ce_and_every_element_force() {
         assert_close(&what("F_MTU"), f.f_mtu, r.f("F_MTU"), 1e-9, fm);
         eccentric += usize::from(r.f("v_CE") > 0.0);
     }
-    assert!(eccentric > 200, "the eccentric branch must be exercised ({eccentric} rows)");
+    assert!(
+        eccentric > 200,
+        "the eccentric branch must be exercised ({eccentric} rows)"
+    );
 }
 
 #[test]
@@ -68,7 +76,12 @@ fn geometry_samples_reproduce_lengths_slot_points_and_contact_force() {
                 if e.h >= 3e-3 {
                     let z = st.s[k] * 2.0 * e.h;
                     let logged = r.f(&format!("ell_{name}_{}_z", k + 1));
-                    assert!((z - logged).abs() <= 1e-7, "{name} ellipse {} t={}: {z} vs {logged}", k + 1, r.s("time"));
+                    assert!(
+                        (z - logged).abs() <= 1e-7,
+                        "{name} ellipse {} t={}: {z} vs {logged}",
+                        k + 1,
+                        r.s("time")
+                    );
                 }
             }
         }
@@ -84,7 +97,13 @@ fn geometry_samples_reproduce_lengths_slot_points_and_contact_force() {
         let want = [r.f("F_Ell1_Elb_flex_x"), r.f("F_Ell1_Elb_flex_z")];
         let mag = want[0].hypot(want[1]);
         for c in 0..2 {
-            assert_close(&format!("contact force t={t} [{c}]"), fc[c], want[c], 1e-6, mag);
+            assert_close(
+                &format!("contact force t={t} [{c}]"),
+                fc[c],
+                want[c],
+                1e-6,
+                mag,
+            );
         }
     }
 }
@@ -100,22 +119,41 @@ fn equilibrium_at_t0_reproduces_fibre_lengths_and_forces() {
         let i = muscle_index(r.s("muscle"));
         let l_mtu = path::solve(&p.muscles[i].path, &pose).length;
         assert_close("l_MTU", l_mtu, r.f("l_MTU"), 1e-12, 0.0);
-        let l_ce = model.static_fibre_length(i, r.f("l_MTU"), r.f("u0")).expect("root");
-        assert_close(&format!("{} l_CE", r.s("muscle")), l_ce, r.f("l_CE"), 1e-9, 0.0);
+        let l_ce = model
+            .static_fibre_length(i, r.f("l_MTU"), r.f("u0"))
+            .expect("root");
+        assert_close(
+            &format!("{} l_CE", r.s("muscle")),
+            l_ce,
+            r.f("l_CE"),
+            1e-9,
+            0.0,
+        );
         let mtu = model.mtu(i);
         let f = mtu.evaluate(r.f("l_MTU"), 0.0, l_ce, r.f("activation"));
-        assert_close(&format!("{} F_MTU", r.s("muscle")), f.f_mtu, r.f("F_MTU"), 1e-9, 0.0);
+        assert_close(
+            &format!("{} F_MTU", r.s("muscle")),
+            f.f_mtu,
+            r.f("F_MTU"),
+            1e-9,
+            0.0,
+        );
         assert_close("F_isom", f.f_isom, r.f("F_isom"), 1e-9, 0.0);
     }
     // the whole initial state from angles and u0
     let u0: [f64; 6] = core::array::from_fn(|i| rows[i].f("u0"));
-    let x = model.initial_state(theta(&rows[0]), [0.0; 2], u0).expect("state");
+    let x = model
+        .initial_state(theta(&rows[0]), [0.0; 2], u0)
+        .expect("state");
     for (i, r) in rows.iter().enumerate() {
         assert_close("l_CE from angles", x[4 + i], r.f("l_CE"), 1e-9, 0.0);
     }
     // the logged state is in static torque balance to ~1e-4 N m (data README, check 4)
     let tau = model.static_torque(theta(&rows[0]), u0).expect("torque");
-    assert!(tau[0].abs() < 5e-4 && tau[1].abs() < 5e-4, "static residual {tau:?}");
+    assert!(
+        tau[0].abs() < 5e-4 && tau[1].abs() < 5e-4,
+        "static residual {tau:?}"
+    );
 }
 
 /// World vector → logged components (x_UA, −z_UA) of the upper-arm frame.
@@ -146,7 +184,10 @@ fn elbow_constraint_force_matches_on_every_sample() {
         let mut dl = [0.0; 6];
         for (i, name) in arm26::model::MUSCLE_NAMES.iter().enumerate() {
             paths.push(path::solve(&p.muscles[i].path, &pose));
-            let m = mtu_rows.iter().find(|m| m.s("time") == t && m.s("muscle") == *name).expect("row");
+            let m = mtu_rows
+                .iter()
+                .find(|m| m.s("time") == t && m.s("muscle") == *name)
+                .expect("row");
             forces[i] = m.f("F_MTU");
             dl[i] = m.f("dot_l_MTU");
         }
@@ -162,13 +203,21 @@ fn elbow_constraint_force_matches_on_every_sample() {
             }
         }
         let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-        let omega = [(a[1][1] * b[0] - a[0][1] * b[1]) / det, (a[0][0] * b[1] - a[1][0] * b[0]) / det];
+        let omega = [
+            (a[1][1] * b[0] - a[0][1] * b[1]) / det,
+            (a[0][0] * b[1] - a[1][0] * b[0]) / det,
+        ];
         let mut tau = [0.0; 2];
         let mut on_fa = [0.0; 2];
         for i in 0..6 {
             tau[0] -= forces[i] * paths[i].dlength[0];
             tau[1] -= forces[i] * paths[i].dlength[1];
-            let bodies = [p.muscles[i].path.origin.body, p.muscles[i].path.ellipses[0].body, p.muscles[i].path.ellipses[1].body, p.muscles[i].path.insertion.body];
+            let bodies = [
+                p.muscles[i].path.origin.body,
+                p.muscles[i].path.ellipses[0].body,
+                p.muscles[i].path.ellipses[1].body,
+                p.muscles[i].path.insertion.body,
+            ];
             for (k, body) in bodies.iter().enumerate() {
                 if *body == Body::Forearm {
                     let f = paths[i].point_force(k, forces[i]);
@@ -177,7 +226,7 @@ fn elbow_constraint_force_matches_on_every_sample() {
                 }
             }
         }
-        let alpha = sk.accelerations(th, omega, tau, [0.0; 2], true, false);
+        let alpha = sk.accelerations(&pose, omega, tau, [0.0; 2], true, false);
         let acc = sk.com_accelerations(&pose, omega, alpha);
         let fj = sk.constraint_forces(acc, [[0.0; 2], on_fa], true)[1];
         let got = to_ua(fj, th[0]);
@@ -185,7 +234,10 @@ fn elbow_constraint_force_matches_on_every_sample() {
         let mag = want[0].hypot(want[1]);
         let err = (got[0] - want[0]).hypot(got[1] - want[1]) / mag;
         worst = worst.max(err);
-        assert!(err <= 1e-3, "t={t}: elbow constraint {got:?} vs {want:?} (rel {err:e})");
+        assert!(
+            err <= 1e-3,
+            "t={t}: elbow constraint {got:?} vs {want:?} (rel {err:e})"
+        );
     }
     eprintln!("worst relative error of the elbow constraint force: {worst:e}");
 }

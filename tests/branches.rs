@@ -9,7 +9,10 @@ fn mtu2014() -> Mtu {
 
 #[track_caller]
 fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!((got - want).abs() <= tol * want.abs().max(1e-300), "{what}: {got:e} vs {want:e}");
+    assert!(
+        (got - want).abs() <= tol * want.abs().max(1e-300),
+        "{what}: {got:e} vs {want:e}"
+    );
 }
 
 #[test]
@@ -20,8 +23,18 @@ fn force_length_limbs_at_one_width() {
     close("ascending", m.f_isom(0.092 * 0.65), (-1f64).exp(), 1e-14);
     close("plateau", m.f_isom(0.092), 1.0, 0.0);
     // half a width: exp(−0.5^ν) with ν_des = 1.5, ν_asc = 3
-    close("descending half", m.f_isom(0.092 * 1.175), (-(0.5f64.powf(1.5))).exp(), 1e-14);
-    close("ascending half", m.f_isom(0.092 * 0.825), (-(0.125f64)).exp(), 1e-14);
+    close(
+        "descending half",
+        m.f_isom(0.092 * 1.175),
+        (-(0.5f64.powf(1.5))).exp(),
+        1e-14,
+    );
+    close(
+        "ascending half",
+        m.f_isom(0.092 * 0.825),
+        (-(0.125f64)).exp(),
+        1e-14,
+    );
 }
 
 #[test]
@@ -31,7 +44,12 @@ fn pee_engaged_gives_f_pee_times_f_max_at_one_width_stretch() {
     close("F_PEE at 1.35 l_opt", m.f_pee(0.092 * 1.35), 2840.0, 1e-12);
     assert_eq!(m.f_pee(0.092 * 0.9), 0.0, "slack below L_PEE,0");
     // ν_PEE = 2.5: halfway from l_PEE0 gives 2^-2.5 of that
-    close("F_PEE halfway", m.f_pee(0.092 * 1.125), 2840.0 * 2f64.powf(-2.5), 1e-12);
+    close(
+        "F_PEE halfway",
+        m.f_pee(0.092 * 1.125),
+        2840.0 * 2f64.powf(-2.5),
+        1e-12,
+    );
 }
 
 #[test]
@@ -43,7 +61,12 @@ fn see_toe_and_linear_regions_join_smoothly() {
     close("end of toe region", m.f_see(nll), 568.0, 1e-12);
     // slope of the linear part: ΔF_SEE0 / (ΔU_SEE,l l_SEE0)
     let k_l = 568.0 / (0.017 * 0.172);
-    close("linear part", m.f_see(nll + 1e-3), 568.0 + k_l * 1e-3, 1e-12);
+    close(
+        "linear part",
+        m.f_see(nll + 1e-3),
+        568.0 + k_l * 1e-3,
+        1e-12,
+    );
     // the toe's slope at its end equals the linear slope: ν K_nl ΔL^(ν−1) = K_l
     let h = 1e-9;
     let slope = (m.f_see(nll) - m.f_see(nll - h)) / h;
@@ -60,13 +83,20 @@ fn balance_residual(m: &Mtu, l_mtu: f64, w: f64, l_ce: f64, q: f64) -> (f64, f64
     let a = la * p.a_rel0 * (1.0 + 3.0 * q) / 4.0;
     let b = p.b_rel0 * (3.0 + 4.0 * q) / 7.0;
     let (a, b) = if f.v_ce > 0.0 {
-        (-p.f_e * q * fi, b * (1.0 - p.f_e) / (p.s_e * (1.0 + a / (q * fi))))
+        (
+            -p.f_e * q * fi,
+            b * (1.0 - p.f_e) / (p.s_e * (1.0 + a / (q * fi))),
+        )
     } else {
         (a, b)
     };
     let f_ce = p.f_max * ((q * fi + a) / (1.0 - f.v_ce / (p.l_ce_opt * b)) - a);
-    let f_sde = m.d_se_max * ((1.0 - p.r_se) * (f_ce + m.f_pee(l_ce)) / p.f_max + p.r_se) * (w - f.v_ce);
-    (f_ce + m.f_pee(l_ce) - m.f_see((l_mtu - l_ce).abs()) - f_sde, f.v_ce)
+    let f_sde =
+        m.d_se_max * ((1.0 - p.r_se) * (f_ce + m.f_pee(l_ce)) / p.f_max + p.r_se) * (w - f.v_ce);
+    (
+        f_ce + m.f_pee(l_ce) - m.f_see((l_mtu - l_ce).abs()) - f_sde,
+        f.v_ce,
+    )
 }
 
 #[test]
@@ -94,7 +124,11 @@ fn eccentric_branch_balances_and_stays_below_the_asymptote() {
         assert!(res.abs() < 1e-9 * 1420.0, "w = {w}: residual {res}");
         let f = m.evaluate(l_mtu, w, l_ce, 0.8);
         let asymptote = 1.5 * 0.8 * m.f_isom(l_ce) * 1420.0;
-        assert!(f.f_ce > 0.8 * m.f_isom(l_ce) * 1420.0 && f.f_ce < asymptote, "F_CE {} not in (isometric, F_e·isometric)", f.f_ce);
+        assert!(
+            f.f_ce > 0.8 * m.f_isom(l_ce) * 1420.0 && f.f_ce < asymptote,
+            "F_CE {} not in (isometric, F_e·isometric)",
+            f.f_ce
+        );
     }
 }
 
@@ -107,7 +141,10 @@ fn concentric_and_isometric_points_balance() {
         (0.172 * 1.01 + 0.07, 0.0, 0.07, 0.005),  // ascending limb, minimum activity
     ] {
         let (res, _) = balance_residual(&m, l_mtu, w, l_ce, q);
-        assert!(res.abs() < 1e-9 * 1420.0, "({l_mtu}, {w}, {l_ce}, {q}): residual {res}");
+        assert!(
+            res.abs() < 1e-9 * 1420.0,
+            "({l_mtu}, {w}, {l_ce}, {q}): residual {res}"
+        );
     }
     // PEE engaged and on the descending limb in the same point
     let f = m.evaluate(0.172 * 1.06 + 0.11, -0.1, 0.11, 0.3);
@@ -123,11 +160,25 @@ fn hatze_activity_limits_and_steady_state() {
     let rho1 = activation::rho(&a, 1.0);
     close("rho(1)", rho1, 1.37e-4 * 5.27e4, 1e-14);
     // q at γ = 1/ρ(1): x = 1 → (q0 + 1)/2
-    close("q at rho·gamma = 1", activation::activity(&a, 1.0 / rho1, 1.0), (a.q0 + 1.0) / 2.0, 1e-14);
+    close(
+        "q at rho·gamma = 1",
+        activation::activity(&a, 1.0 / rho1, 1.0),
+        (a.q0 + 1.0) / 2.0,
+        1e-14,
+    );
     // q bounded below by q0 and above by 1
     assert_eq!(activation::activity(&a, -0.5, 1.0), a.q0);
-    assert_eq!(activation::activity(&a, 1.0, 3.0), 1.0, "beyond the pole ℓ ≥ k");
+    assert_eq!(
+        activation::activity(&a, 1.0, 3.0),
+        1.0,
+        "beyond the pole ℓ ≥ k"
+    );
     assert!(activation::activity(&a, 1.0, 1.0) < 1.0);
     // γ̇ = m (u − γ)
-    close("gamma_dot", activation::gamma_dot(&a, 0.7, 0.2), 11.3 * 0.5, 1e-15);
+    close(
+        "gamma_dot",
+        activation::gamma_dot(&a, 0.7, 0.2),
+        11.3 * 0.5,
+        1e-15,
+    );
 }

@@ -35,7 +35,11 @@ fn run(sim: &mut Simulation, dt: f64, schedule: impl Fn(f64) -> [f64; N_MUSCLES]
 }
 
 fn tight() -> Control {
-    Control { rtol: 1e-11, atol: 1e-14, ..Control::default() }
+    Control {
+        rtol: 1e-11,
+        atol: 1e-14,
+        ..Control::default()
+    }
 }
 
 #[test]
@@ -44,12 +48,26 @@ fn reference_flexion_within_1e_5_rad_of_a_1e5_times_tighter_run() {
     let mut fine = start(ArmParams::default(), tight());
     let a = run(&mut coarse, 0.01, reference::stimulation);
     let b = run(&mut fine, 0.01, reference::stimulation);
-    let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
     let moved = (b[b.len() - 1] - b[0]).to_degrees();
-    eprintln!("worst elbow error {worst:e} rad; moved {moved:.2}°; stats {:?}", coarse.stats());
+    eprintln!(
+        "worst elbow error {worst:e} rad; moved {moved:.2}°; stats {:?}",
+        coarse.stats()
+    );
     assert!(worst <= 1e-5, "elbow angle error {worst:e} rad");
-    assert!((20.0..45.0).contains(&moved), "the reference flexion moves about 30°, got {moved}°");
-    assert_eq!(coarse.stats().fallbacks, 0, "the reference movement is not stiff");
+    assert!(
+        (20.0..45.0).contains(&moved),
+        "the reference flexion moves about 30°, got {moved}°"
+    );
+    assert_eq!(
+        coarse.stats().fallbacks,
+        0,
+        "the reference movement is not stiff"
+    );
 }
 
 #[test]
@@ -57,15 +75,29 @@ fn the_schedule_holds_its_start_and_end_postures() {
     let model = Arm26::new(ArmParams::default()).expect("model");
     let d = std::f64::consts::PI / 180.0;
     for (phase, angle) in [(0, 60.0), (2, 90.0), (3, 90.0)] {
-        let tau = model.static_torque([30.0 * d, angle * d], reference::PHASES[phase]).expect("torque");
-        assert!(tau[1].abs() < 1e-6, "phase {phase} at {angle}°: net elbow torque {} N m", tau[1]);
+        let tau = model
+            .static_torque([30.0 * d, angle * d], reference::PHASES[phase])
+            .expect("torque");
+        assert!(
+            tau[1].abs() < 1e-6,
+            "phase {phase} at {angle}°: net elbow torque {} N m",
+            tau[1]
+        );
     }
 }
 
 /// A corner: compare the default-tolerance run against a tight one, for each method.
-fn corner(name: &str, params: ArmParams, schedule: impl Fn(f64) -> [f64; N_MUSCLES] + Copy, torque: Option<(f64, f64, f64)>) {
+fn corner(
+    name: &str,
+    params: ArmParams,
+    schedule: impl Fn(f64) -> [f64; N_MUSCLES] + Copy,
+    torque: Option<(f64, f64, f64)>,
+) {
     for method in [Method::Auto, Method::Implicit] {
-        let ctl = Control { method, ..Control::default() };
+        let ctl = Control {
+            method,
+            ..Control::default()
+        };
         let mut a = start(params, ctl);
         let mut b = start(params, tight());
         let dt = 0.0125 / 4.0;
@@ -83,27 +115,52 @@ fn corner(name: &str, params: ArmParams, schedule: impl Fn(f64) -> [f64; N_MUSCL
                     _ => 0.0,
                 };
                 sim.set_external_torque(1, tau).expect("torque");
-                sim.step_to((k + 1) as f64 * dt).unwrap_or_else(|e| panic!("{name} {method:?}: {e}"));
+                sim.step_to((k + 1) as f64 * dt)
+                    .unwrap_or_else(|e| panic!("{name} {method:?}: {e}"));
             }
             worst = worst.max((a.elbow_angle() - b.elbow_angle()).abs());
             assert!(a.state().iter().all(|v| v.is_finite()));
         }
         eprintln!("{name} {method:?}: worst {worst:e} rad, {:?}", a.stats());
         let bound = 1e-5;
-        assert!(worst <= bound, "{name} {method:?}: elbow error {worst:e} rad");
+        assert!(
+            worst <= bound,
+            "{name} {method:?}: elbow error {worst:e} rad"
+        );
     }
 }
 
 #[test]
 fn full_co_contraction_is_integrated_accurately() {
-    corner("co-contraction", ArmParams::default(), |t| if t < 0.1 { reference::PHASES[0] } else { [1.0; 6] }, None);
+    corner(
+        "co-contraction",
+        ArmParams::default(),
+        |t| {
+            if t < 0.1 {
+                reference::PHASES[0]
+            } else {
+                [1.0; 6]
+            }
+        },
+        None,
+    );
 }
 
 #[test]
 fn torque_impulses_are_integrated_accurately() {
     // ±5 N m for 37.5 ms, as in Kalveram 2005 (paper §2.3.2), on the reference flexion
-    corner("impulse +5", ArmParams::default(), reference::stimulation, Some((0.2, 0.2375, 5.0)));
-    corner("impulse -5", ArmParams::default(), reference::stimulation, Some((0.2, 0.2375, -5.0)));
+    corner(
+        "impulse +5",
+        ArmParams::default(),
+        reference::stimulation,
+        Some((0.2, 0.2375, 5.0)),
+    );
+    corner(
+        "impulse -5",
+        ArmParams::default(),
+        reference::stimulation,
+        Some((0.2, 0.2375, -5.0)),
+    );
 }
 
 #[test]
@@ -111,6 +168,12 @@ fn a_slack_tendon_is_integrated_accurately() {
     // the extensor goes slack when the elbow is flexed hard with the extensors off
     let mut p = ArmParams::default();
     p.muscles[3].mtu.l_see0 = 0.25; // long tendon: slack over the whole movement
-    let sched = |t: f64| if t < 0.1 { reference::PHASES[0] } else { [0.05, 0.05, 0.5, 0.0, 0.5, 0.0] };
+    let sched = |t: f64| {
+        if t < 0.1 {
+            reference::PHASES[0]
+        } else {
+            [0.05, 0.05, 0.5, 0.0, 0.5, 0.0]
+        }
+    };
     corner("slack tendon", p, sched, None);
 }

@@ -18,9 +18,18 @@ fn kinetic_energy_is_conserved_without_muscles_gravity_and_damping() {
     p.options.gravity = false;
     p.options.shoulder_locked = false;
     let model = Arm26::new(p).expect("model");
-    let init = InitialConditions { angles: [0.4, 1.0], velocities: [2.0, -3.0], stimulation: [0.0; 6] };
+    let init = InitialConditions {
+        angles: [0.4, 1.0],
+        velocities: [2.0, -3.0],
+        stimulation: [0.0; 6],
+    };
     let mut sim = Simulation::new(model.clone(), &init).expect("sim");
-    sim.set_control(Control { rtol: 1e-10, atol: 1e-12, ..Control::default() }).expect("control");
+    sim.set_control(Control {
+        rtol: 1e-10,
+        atol: 1e-12,
+        ..Control::default()
+    })
+    .expect("control");
     let e0 = kinetic_energy(&model, sim.state());
     let mut worst: f64 = 0.0;
     for k in 1..=100 {
@@ -38,8 +47,14 @@ fn arm_started_in_static_equilibrium_stays_put_for_one_second() {
     let d = std::f64::consts::PI / 180.0;
     let mut u = reference::PHASES[0];
     // balance the elbow exactly (the table's value is rounded to 10 digits)
-    u[2] = model.balancing_stimulation([30.0 * d, 60.0 * d], u, 2).expect("balance");
-    let init = InitialConditions { angles: [30.0 * d, 60.0 * d], velocities: [0.0; 2], stimulation: u };
+    u[2] = model
+        .balancing_stimulation([30.0 * d, 60.0 * d], u, 2)
+        .expect("balance");
+    let init = InitialConditions {
+        angles: [30.0 * d, 60.0 * d],
+        velocities: [0.0; 2],
+        stimulation: u,
+    };
     let mut sim = Simulation::new(model, &init).expect("sim");
     let theta0 = sim.elbow_angle();
     let mut worst: f64 = 0.0;
@@ -82,12 +97,60 @@ fn moment_arms_equal_the_numerical_derivative_of_the_length() {
 fn lengths_and_moment_arms_match_the_spec_table() {
     // model-spec §4.4, shoulder at 30° anteversion: (θ_e, [l, r_e] for the four elbow muscles)
     let table: [(f64, [[f64; 2]; 4]); 6] = [
-        (30.0, [[0.2769, 0.0247], [0.2493, -0.0260], [0.3857, 0.0278], [0.3190, -0.0260]]),
-        (45.0, [[0.2695, 0.0314], [0.2560, -0.0247], [0.3777, 0.0333], [0.3257, -0.0247]]),
-        (60.0, [[0.2606, 0.0364], [0.2622, -0.0228], [0.3683, 0.0383], [0.3319, -0.0228]]),
-        (75.0, [[0.2505, 0.0407], [0.2679, -0.0204], [0.3577, 0.0426], [0.3376, -0.0204]]),
-        (90.0, [[0.2394, 0.0441], [0.2729, -0.0182], [0.3461, 0.0461], [0.3426, -0.0182]]),
-        (120.0, [[0.2153, 0.0465], [0.2824, -0.0175], [0.3207, 0.0499], [0.3521, -0.0175]]),
+        (
+            30.0,
+            [
+                [0.2769, 0.0247],
+                [0.2493, -0.0260],
+                [0.3857, 0.0278],
+                [0.3190, -0.0260],
+            ],
+        ),
+        (
+            45.0,
+            [
+                [0.2695, 0.0314],
+                [0.2560, -0.0247],
+                [0.3777, 0.0333],
+                [0.3257, -0.0247],
+            ],
+        ),
+        (
+            60.0,
+            [
+                [0.2606, 0.0364],
+                [0.2622, -0.0228],
+                [0.3683, 0.0383],
+                [0.3319, -0.0228],
+            ],
+        ),
+        (
+            75.0,
+            [
+                [0.2505, 0.0407],
+                [0.2679, -0.0204],
+                [0.3577, 0.0426],
+                [0.3376, -0.0204],
+            ],
+        ),
+        (
+            90.0,
+            [
+                [0.2394, 0.0441],
+                [0.2729, -0.0182],
+                [0.3461, 0.0461],
+                [0.3426, -0.0182],
+            ],
+        ),
+        (
+            120.0,
+            [
+                [0.2153, 0.0465],
+                [0.2824, -0.0175],
+                [0.3207, 0.0499],
+                [0.3521, -0.0175],
+            ],
+        ),
     ];
     let p = ArmParams::default();
     let d = std::f64::consts::PI / 180.0;
@@ -95,20 +158,37 @@ fn lengths_and_moment_arms_match_the_spec_table() {
         let pose = Pose::new(&p.skeleton, [30.0 * d, te * d]);
         for (k, [l, r]) in rows.iter().enumerate() {
             let st = path::solve(&p.muscles[2 + k].path, &pose);
-            assert!((st.length - l).abs() <= 1e-4, "muscle {} at {te}°: l {} vs {l}", 2 + k, st.length);
-            assert!((-st.dlength[1] - r).abs() <= 1e-4, "muscle {} at {te}°: r {} vs {r}", 2 + k, -st.dlength[1]);
+            assert!(
+                (st.length - l).abs() <= 1e-4,
+                "muscle {} at {te}°: l {} vs {l}",
+                2 + k,
+                st.length
+            );
+            assert!(
+                (-st.dlength[1] - r).abs() <= 1e-4,
+                "muscle {} at {te}°: r {} vs {r}",
+                2 + k,
+                -st.dlength[1]
+            );
         }
     }
     // shoulder muscles at 30°: constant lengths and moment arms
     let pose = Pose::new(&p.skeleton, [30.0 * d, 60.0 * d]);
     for (i, l, r) in [(0, 0.1543, 0.0331), (1, 0.1717, -0.0337)] {
         let st = path::solve(&p.muscles[i].path, &pose);
-        assert!((st.length - l).abs() <= 1e-4 && (-st.dlength[0] - r).abs() <= 1e-4, "muscle {i}: {st:?}");
+        assert!(
+            (st.length - l).abs() <= 1e-4 && (-st.dlength[0] - r).abs() <= 1e-4,
+            "muscle {i}: {st:?}"
+        );
     }
     let biart = [(4, 0.0358), (5, -0.0328)];
     for (i, r) in biart {
         let st = path::solve(&p.muscles[i].path, &pose);
-        assert!((-st.dlength[0] - r).abs() <= 1e-4, "muscle {i} shoulder arm {}", -st.dlength[0]);
+        assert!(
+            (-st.dlength[0] - r).abs() <= 1e-4,
+            "muscle {i} shoulder arm {}",
+            -st.dlength[0]
+        );
     }
 }
 
@@ -117,7 +197,11 @@ fn muscle_torque_is_the_virtual_work_of_the_path_forces() {
     // Σ_points (X − J) × F over the forearm = muscle torque on the elbow (forces only act
     // through the path, so the two routes must agree)
     let model = Arm26::new(ArmParams::default()).expect("model");
-    let init = InitialConditions { angles: reference::initial_angles(), velocities: [0.0, 1.0], stimulation: [0.3; 6] };
+    let init = InitialConditions {
+        angles: reference::initial_angles(),
+        velocities: [0.0, 1.0],
+        stimulation: [0.3; 6],
+    };
     let sim = Simulation::new(model, &init).expect("sim");
     let ev = sim.evaluate();
     let pose = Pose::new(&sim.model().params().skeleton, ev.angle);
@@ -132,11 +216,18 @@ fn muscle_torque_is_the_virtual_work_of_the_path_forces() {
         for (k, b) in bodies.iter().enumerate() {
             if *b == arm26::model::Body::Forearm {
                 let f = m.path.point_force(k, m.forces.f_mtu);
-                let r = [m.path.points[k][0] - pose.elbow[0], m.path.points[k][1] - pose.elbow[1]];
+                let r = [
+                    m.path.points[k][0] - pose.elbow[0],
+                    m.path.points[k][1] - pose.elbow[1],
+                ];
                 // flexion positive = counter-clockwise in (x, z)
                 torque += r[0] * f[1] - r[1] * f[0];
             }
         }
     }
-    assert!((torque - ev.muscle_torque[1]).abs() < 1e-9 * ev.muscle_torque[1].abs().max(1.0), "{torque} vs {}", ev.muscle_torque[1]);
+    assert!(
+        (torque - ev.muscle_torque[1]).abs() < 1e-9 * ev.muscle_torque[1].abs().max(1.0),
+        "{torque} vs {}",
+        ev.muscle_torque[1]
+    );
 }

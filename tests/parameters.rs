@@ -9,20 +9,24 @@ fn num(v: &Value, path: &str) -> f64 {
     for k in path.split('.') {
         cur = &cur[k];
     }
-    cur.as_f64().unwrap_or_else(|| panic!("{path} is not a number: {cur}"))
+    cur.as_f64()
+        .unwrap_or_else(|| panic!("{path} is not a number: {cur}"))
 }
 fn vec3(v: &Value, path: &str) -> [f64; 3] {
     let mut cur = v;
     for k in path.split('.') {
         cur = &cur[k];
     }
-    let a = cur.as_array().unwrap_or_else(|| panic!("{path} is not a list"));
+    let a = cur
+        .as_array()
+        .unwrap_or_else(|| panic!("{path} is not a list"));
     [0, 1, 2].map(|i| a[i].as_f64().unwrap_or(f64::NAN))
 }
 
 #[test]
 fn defaults_equal_the_2019_parameter_file() {
-    let text = std::fs::read_to_string(common::data_path("arm26-2019/parameters.json")).expect("file");
+    let text =
+        std::fs::read_to_string(common::data_path("arm26-2019/parameters.json")).expect("file");
     let j: Value = serde_json::from_str(&text).expect("json");
     let p = ArmParams::arm26_2019();
     for (i, name) in MUSCLE_NAMES.iter().enumerate() {
@@ -63,11 +67,21 @@ fn defaults_equal_the_2019_parameter_file() {
             ("SDE.d_SEmax", d.d_se_max),
         ] {
             let want = pa(field);
-            assert!((ours - want).abs() <= 1e-12 * want.abs(), "{name}.{field}: {ours} vs {want}");
+            assert!(
+                (ours - want).abs() <= 1e-12 * want.abs(),
+                "{name}.{field}: {ours} vs {want}"
+            );
         }
         let a = &p.muscles[i].activation;
         let ad = |f: &str| num(&j, &format!("PA.ActDyn_{name}.{f}"));
-        for (field, ours) in [("m", a.m), ("c", a.c), ("eta", a.eta), ("k", a.k), ("q_0", a.q0), ("nu", a.nu)] {
+        for (field, ours) in [
+            ("m", a.m),
+            ("c", a.c),
+            ("eta", a.eta),
+            ("k", a.k),
+            ("q_0", a.q0),
+            ("nu", a.nu),
+        ] {
             assert_eq!(ours, ad(field), "{name}.ActDyn.{field}");
         }
         // path: points and ellipses, in (x, z); thorax points are absolute (y = −0.1816)
@@ -76,7 +90,11 @@ fn defaults_equal_the_2019_parameter_file() {
         for (field, pt) in [("rO", path.origin), ("rI", path.insertion)] {
             let v = vec3(&j, &def(field));
             assert_eq!([v[0], v[2]], pt.p, "{name}.{field}");
-            let y = if pt.body == Body::Thorax { -0.1816 } else { 0.0 };
+            let y = if pt.body == Body::Thorax {
+                -0.1816
+            } else {
+                0.0
+            };
             assert_eq!(v[1], y, "{name}.{field} lies in the arm plane");
         }
         for (k, e) in path.ellipses.iter().enumerate() {
@@ -86,9 +104,18 @@ fn defaults_equal_the_2019_parameter_file() {
             let ang = vec3(&j, &def(&format!("Ellipse{}.angle", k + 1)));
             assert_eq!([r[0], r[2]], e.r, "{name} ellipse {} r", k + 1);
             assert_eq!(h, [0.0, 0.0, e.h], "{name} ellipse {} H", k + 1);
-            assert_eq!(g, [0.0, 1e-4, 0.0], "{name} ellipse {} G: out of plane, ≤ 0.1 mm", k + 1);
+            assert_eq!(
+                g,
+                [0.0, 1e-4, 0.0],
+                "{name} ellipse {} G: out of plane, ≤ 0.1 mm",
+                k + 1
+            );
             assert_eq!([ang[0], ang[2]], [0.0, 0.0]);
-            assert!((ang[1].to_radians() - e.angle).abs() < 1e-15, "{name} ellipse {} angle", k + 1);
+            assert!(
+                (ang[1].to_radians() - e.angle).abs() < 1e-15,
+                "{name} ellipse {} angle",
+                k + 1
+            );
         }
     }
     let sk = &p.skeleton;
@@ -98,10 +125,19 @@ fn defaults_equal_the_2019_parameter_file() {
     assert_eq!(-vec3(&j, "PM.SegForearm.p_Bone_CoM")[2], sk.forearm.com);
     let l1 = -vec3(&j, "PM.SegUparm.p_Bone_CoM")[2] - vec3(&j, "PM.SegUparm.p_joint_distal")[2];
     assert!((l1 - sk.upper_arm.length).abs() < 1e-15);
-    assert_eq!(vec3(&j, "PM.SegUparm.MomInert_Bone")[1], sk.upper_arm.inertia);
-    assert_eq!(vec3(&j, "PM.SegForearm.MomInert_Bone")[1], sk.forearm.inertia);
+    assert_eq!(
+        vec3(&j, "PM.SegUparm.MomInert_Bone")[1],
+        sk.upper_arm.inertia
+    );
+    assert_eq!(
+        vec3(&j, "PM.SegForearm.MomInert_Bone")[1],
+        sk.forearm.inertia
+    );
     assert_eq!(-vec3(&j, "PM.Gravity")[2], sk.gravity);
     assert_eq!(num(&j, "PM.JointShoulder.Damping"), sk.joint_damping[0]);
     assert_eq!(num(&j, "PM.JointElbow.Damping"), sk.joint_damping[1]);
-    assert_eq!(vec3(&j, "PM.SegShoulder.p_joint_distal"), [0.0, -0.1816, 0.0]);
+    assert_eq!(
+        vec3(&j, "PM.SegShoulder.p_joint_distal"),
+        [0.0, -0.1816, 0.0]
+    );
 }

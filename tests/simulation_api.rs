@@ -44,7 +44,7 @@ fn stepping_allocates_nothing() {
     s.step_to(0.05).expect("warm-up");
     let before = ALLOCS.load(Ordering::SeqCst);
     for (k, t) in [0.1, 0.2, 0.7, 1.0].iter().enumerate() {
-        for (i, u) in reference::PHASES[k + 1 - usize::from(k == 0)].iter().enumerate() {
+        for (i, u) in reference::PHASES[k].iter().enumerate() {
             s.set_stimulation(i, *u).expect("u");
         }
         s.step_to(*t).expect("step");
@@ -74,18 +74,34 @@ fn non_finite_joint_inputs_are_refused() {
         assert!(s.set_extra_damping(1, v).is_err());
         assert!(s.set_extra_inertia(1, v).is_err());
     }
-    assert_eq!(*s.inputs(), arm26::model::Inputs { stimulation: reference::PHASES[0], ..Default::default() });
+    assert_eq!(
+        *s.inputs(),
+        arm26::model::Inputs {
+            stimulation: reference::PHASES[0],
+            ..Default::default()
+        }
+    );
 }
 
 #[test]
 fn inertia_that_makes_the_forearm_massless_is_refused() {
     let mut s = sim();
     let i_e = s.model().skeleton().forearm_inertia_about_elbow();
-    assert!(s.set_extra_inertia(1, -0.032).is_ok(), "the paper's decreased inertia");
+    assert!(
+        s.set_extra_inertia(1, -0.032).is_ok(),
+        "the paper's decreased inertia"
+    );
     let err = s.set_extra_inertia(1, -i_e).expect_err("zero inertia");
     assert!(matches!(err, ModelError::InvalidInput { .. }), "{err}");
-    assert!(err.to_string().contains("extra_inertia_elbow"), "error names the input: {err}");
-    assert_eq!(s.inputs().extra_inertia[1], -0.032, "refused value not taken");
+    assert!(
+        err.to_string().contains("extra_inertia_elbow"),
+        "error names the input: {err}"
+    );
+    assert_eq!(
+        s.inputs().extra_inertia[1],
+        -0.032,
+        "refused value not taken"
+    );
     assert!(s.set_extra_inertia(1, -0.99 * i_e).is_ok());
 }
 
@@ -96,7 +112,16 @@ fn bad_end_times_fail_and_change_nothing() {
     let (x, t) = (*s.state(), s.time());
     for bad in [0.01, f64::NAN, f64::INFINITY] {
         let err = s.step_to(bad).expect_err("bad end time");
-        assert!(matches!(err, ModelError::StepFailed { cause: StepFailure::BadEndTime(_), .. }), "{err}");
+        assert!(
+            matches!(
+                err,
+                ModelError::StepFailed {
+                    cause: StepFailure::BadEndTime(_),
+                    ..
+                }
+            ),
+            "{err}"
+        );
         assert_eq!((*s.state(), s.time()), (x, t));
     }
 }
@@ -112,7 +137,10 @@ fn a_failed_step_restores_the_state_before_the_call() {
     let (x, t) = (*s.state(), s.time());
     let err = s.step_to(1.0).expect_err("budget");
     assert!(matches!(err, ModelError::StepFailed { .. }));
-    assert!(err.to_string().contains("t = "), "error names the time: {err}");
+    assert!(
+        err.to_string().contains("t = "),
+        "error names the time: {err}"
+    );
     assert_eq!((*s.state(), s.time()), (x, t));
 }
 
@@ -130,10 +158,18 @@ fn invalid_parameters_are_named() {
 #[test]
 fn initial_state_errors_name_the_value() {
     let model = Arm26::new(ArmParams::default()).expect("model");
-    let bad = InitialConditions { angles: [0.5, f64::NAN], velocities: [0.0; 2], stimulation: [0.1; 6] };
+    let bad = InitialConditions {
+        angles: [0.5, f64::NAN],
+        velocities: [0.0; 2],
+        stimulation: [0.1; 6],
+    };
     let err = Simulation::new(model.clone(), &bad).expect_err("NaN angle");
     assert!(err.to_string().contains("elbow"), "{err}");
-    let bad = InitialConditions { angles: [0.5, 1.0], velocities: [0.0; 2], stimulation: [0.1, 0.1, 2.0, 0.1, 0.1, 0.1] };
+    let bad = InitialConditions {
+        angles: [0.5, 1.0],
+        velocities: [0.0; 2],
+        stimulation: [0.1, 0.1, 2.0, 0.1, 0.1, 0.1],
+    };
     let err = Simulation::new(model, &bad).expect_err("u > 1");
     assert!(err.to_string().contains("Elbow_flexor"), "{err}");
 }

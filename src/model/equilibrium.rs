@@ -74,7 +74,12 @@ impl Arm26 {
     ) -> Result<State, ModelError> {
         for (j, v) in theta.iter().chain(omega.iter()).enumerate() {
             if !v.is_finite() {
-                let name = ["initial shoulder angle", "initial elbow angle", "initial shoulder velocity", "initial elbow velocity"][j];
+                let name = [
+                    "initial shoulder angle",
+                    "initial elbow angle",
+                    "initial shoulder velocity",
+                    "initial elbow velocity",
+                ][j];
                 return Err(ModelError::input(name, *v, "must be finite"));
             }
         }
@@ -88,8 +93,16 @@ impl Arm26 {
             }
         }
         let opts = &self.params().options;
-        let theta = if opts.shoulder_locked { [opts.shoulder_angle, theta[1]] } else { theta };
-        let omega = if opts.shoulder_locked { [0.0, omega[1]] } else { omega };
+        let theta = if opts.shoulder_locked {
+            [opts.shoulder_angle, theta[1]]
+        } else {
+            theta
+        };
+        let omega = if opts.shoulder_locked {
+            [0.0, omega[1]]
+        } else {
+            omega
+        };
         let pose = Pose::new(&self.params().skeleton, theta);
         let mut x = [0.0; state::N];
         x[state::THETA] = theta[0];
@@ -112,9 +125,14 @@ impl Arm26 {
         u: [f64; N_MUSCLES],
     ) -> Result<[f64; N_JOINTS], ModelError> {
         let x = self.initial_state(theta, [0.0; 2], u)?;
-        let inputs = Inputs { stimulation: u, ..Default::default() };
+        let inputs = Inputs {
+            stimulation: u,
+            ..Default::default()
+        };
         let ev = self.evaluate(&x, &inputs);
-        let g = self.skeleton().bias(ev.angle, [0.0; 2], self.params().options.gravity);
+        let g = self
+            .skeleton()
+            .bias(ev.angle, [0.0; 2], self.params().options.gravity);
         Ok([ev.muscle_torque[0] - g[0], ev.muscle_torque[1] - g[1]])
     }
 
@@ -129,7 +147,9 @@ impl Arm26 {
         let torque = |ui: f64| {
             let mut v = u;
             v[i] = ui;
-            self.static_torque(theta, v).map(|t| t[1]).unwrap_or(f64::NAN)
+            self.static_torque(theta, v)
+                .map(|t| t[1])
+                .unwrap_or(f64::NAN)
         };
         bisect(0.0, 1.0, torque).ok_or(ModelError::NoRoot {
             what: "the stimulation balancing the elbow",

@@ -62,10 +62,19 @@ impl ModelError {
         value: f64,
         requirement: &'static str,
     ) -> Self {
-        Self::InvalidParameter { owner, name, value, requirement }
+        Self::InvalidParameter {
+            owner,
+            name,
+            value,
+            requirement,
+        }
     }
     pub(crate) fn input(name: &'static str, value: f64, requirement: &'static str) -> Self {
-        Self::InvalidInput { name, value, requirement }
+        Self::InvalidInput {
+            name,
+            value,
+            requirement,
+        }
     }
 }
 
@@ -83,10 +92,19 @@ impl fmt::Display for StepFailure {
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::InvalidParameter { owner, name, value, requirement } => {
+            Self::InvalidParameter {
+                owner,
+                name,
+                value,
+                requirement,
+            } => {
                 write!(f, "parameter {owner}.{name} = {value}: {requirement}")
             }
-            Self::InvalidInput { name, value, requirement } => {
+            Self::InvalidInput {
+                name,
+                value,
+                requirement,
+            } => {
                 write!(f, "input {name} = {value}: {requirement}")
             }
             Self::NoRoot { what, owner } => write!(f, "no solution for {what} of {owner}"),

@@ -107,6 +107,9 @@ pub struct Arm26 {
     params: ArmParams,
     mtu: [Mtu; N_MUSCLES],
     skeleton: Skeleton,
+    /// Paths that cannot change: with the shoulder locked, those of the muscles that do
+    /// not reach the forearm (computed once by the same solver, so bit-identical).
+    fixed_path: [Option<PathState>; N_MUSCLES],
 }
 
 impl Arm26 {
@@ -114,7 +117,10 @@ impl Arm26 {
     pub fn new(params: ArmParams) -> Result<Self, ModelError> {
         params.validate()?;
         let skeleton = Skeleton::new(params.skeleton);
-        if !skeleton.inertia_is_positive(params.skeleton.added_inertia) {
+        if !skeleton.inertia_is_positive(
+            params.skeleton.added_inertia,
+            params.options.shoulder_locked,
+        ) {
             return Err(ModelError::parameter(
                 "skeleton",
                 "added_inertia",
@@ -123,7 +129,21 @@ impl Arm26 {
             ));
         }
         let mtu = core::array::from_fn(|i| Mtu::new(params.muscles[i].mtu));
-        Ok(Self { params, mtu, skeleton })
+        let locked = params.options.shoulder_locked;
+        let pose = Pose::new(&params.skeleton, [params.options.shoulder_angle, 0.0]);
+        let fixed_path = core::array::from_fn(|i| {
+            let p = &params.muscles[i].path;
+            let on_forearm = p.insertion.body == Body::Forearm
+                || p.origin.body == Body::Forearm
+                || p.ellipses.iter().any(|e| e.body == Body::Forearm);
+            (locked && !on_forearm).then(|| path::solve(p, &pose))
+        });
+        Ok(Self {
+            params,
+            mtu,
+            skeleton,
+            fixed_path,
+        })
     }
 
     /// The parameters.
@@ -150,21 +170,40 @@ impl Arm26 {
 
     /// Whether the inputs keep the total inertia positive.
     pub fn inputs_admissible(&self, u: &Inputs) -> bool {
-        self.skeleton.inertia_is_positive(self.total_added_inertia(u))
+        self.skeleton.inertia_is_positive(
+            self.total_added_inertia(u),
+            self.params.options.shoulder_locked,
+        )
     }
 
     /// Joint angles of the state, with the shoulder held at its locked angle if locked.
     #[inline]
     fn angles(&self, x: &State) -> [f64; 2] {
-        let theta_s =
-            if self.params.options.shoulder_locked { self.params.options.shoulder_angle } else { x[0] };
+        let theta_s = if self.params.options.shoulder_locked {
+            self.params.options.shoulder_angle
+        } else {
+            x[0]
+        };
         [theta_s, x[state::THETA + 1]]
     }
 
     #[inline]
     fn velocities(&self, x: &State) -> [f64; 2] {
-        let w_s = if self.params.options.shoulder_locked { 0.0 } else { x[state::OMEGA] };
+        let w_s = if self.params.options.shoulder_locked {
+            0.0
+        } else {
+            x[state::OMEGA]
+        };
         [w_s, x[state::OMEGA + 1]]
+    }
+
+    /// The path of muscle `i` at `pose`.
+    #[inline]
+    fn path(&self, i: usize, pose: &Pose) -> PathState {
+        match &self.fixed_path[i] {
+            Some(p) => *p,
+            None => path::solve(&self.params.muscles[i].path, pose),
+        }
     }
 
     /// Damping, external and muscle torques summed [N m].
@@ -184,8 +223,8 @@ impl Arm26 {
         let opts = &self.params.options;
         let mut tau_mus = [0.0; 2];
         *dx = [0.0; state::N];
+        let pose = Pose::new(&self.params.skeleton, theta);
         if opts.muscles {
-            let pose = Pose::new(&self.params.skeleton, theta);
             for i in 0..N_MUSCLES {
                 let mp = &self.params.muscles[i];
                 let l_ce = x[state::L_CE + i];
@@ -193,19 +232,20 @@ impl Arm26 {
                     return false;
                 }
                 let gamma = x[state::GAMMA + i];
-                let path = path::solve(&mp.path, &pose);
+                let path = self.path(i, &pose);
                 let v_mtu = path.dlength[0] * omega[0] + path.dlength[1] * omega[1];
                 let q = activation::activity(&mp.activation, gamma, l_ce / mp.mtu.l_ce_opt);
                 let f = self.mtu[i].evaluate(path.length, v_mtu, l_ce, q);
                 tau_mus[0] -= f.f_mtu * path.dlength[0];
                 tau_mus[1] -= f.f_mtu * path.dlength[1];
                 dx[state::L_CE + i] = f.v_ce;
-                dx[state::GAMMA + i] = activation::gamma_dot(&mp.activation, u.stimulation[i], gamma);
+                dx[state::GAMMA + i] =
+                    activation::gamma_dot(&mp.activation, u.stimulation[i], gamma);
             }
         }
         let tau = self.applied(u, omega, tau_mus);
         let alpha = self.skeleton.accelerations(
-            theta,
+            &pose,
             omega,
             tau,
             self.total_added_inertia(u),
@@ -225,19 +265,26 @@ impl Arm26 {
         let omega = self.velocities(x);
         let opts = &self.params.options;
         let pose = Pose::new(&self.params.skeleton, theta);
-        let mut ev = Evaluation { angle: theta, velocity: omega, ..Default::default() };
+        let mut ev = Evaluation {
+            angle: theta,
+            velocity: omega,
+            ..Default::default()
+        };
         let mut seg_force = [[0.0; 2]; 2];
         for i in 0..N_MUSCLES {
             let mp = &self.params.muscles[i];
             let l_ce = x[state::L_CE + i];
             let gamma = x[state::GAMMA + i];
-            let path = path::solve(&mp.path, &pose);
+            let path = self.path(i, &pose);
             let v_mtu = path.dlength[0] * omega[0] + path.dlength[1] * omega[1];
             let q = activation::activity(&mp.activation, gamma, l_ce / mp.mtu.l_ce_opt);
             let forces = if opts.muscles {
                 self.mtu[i].evaluate(path.length, v_mtu, l_ce, q)
             } else {
-                MtuForces { f_isom: self.mtu[i].f_isom(l_ce), ..Default::default() }
+                MtuForces {
+                    f_isom: self.mtu[i].f_isom(l_ce),
+                    ..Default::default()
+                }
             };
             let f = forces.f_mtu;
             ev.muscle_torque[0] -= f * path.dlength[0];
@@ -271,15 +318,19 @@ impl Arm26 {
         }
         ev.applied_torque = self.applied(u, omega, ev.muscle_torque);
         ev.acceleration = self.skeleton.accelerations(
-            theta,
+            &pose,
             omega,
             ev.applied_torque,
             self.total_added_inertia(u),
             opts.gravity,
             opts.shoulder_locked,
         );
-        let com_acc = self.skeleton.com_accelerations(&pose, omega, ev.acceleration);
-        ev.constraint_force = self.skeleton.constraint_forces(com_acc, seg_force, opts.gravity);
+        let com_acc = self
+            .skeleton
+            .com_accelerations(&pose, omega, ev.acceleration);
+        ev.constraint_force = self
+            .skeleton
+            .constraint_forces(com_acc, seg_force, opts.gravity);
         ev.muscle_force_on_segment = seg_force;
         ev
     }

@@ -85,7 +85,16 @@ impl Mtu {
         let k_see_nl = p.delta_f_see0 / (p.delta_u_see_nll * p.l_see0).powf(nu_see);
         let k_see_l = p.delta_f_see0 / (p.delta_u_see_l * p.l_see0);
         let d_se_max = p.d_se * p.f_max * p.a_rel0 / (p.l_ce_opt * p.b_rel0);
-        Self { params: p, l_pee0, k_pee, l_see_nll, nu_see, k_see_nl, k_see_l, d_se_max }
+        Self {
+            params: p,
+            l_pee0,
+            k_pee,
+            l_see_nll,
+            nu_see,
+            k_see_nl,
+            k_see_l,
+            d_se_max,
+        }
     }
 
     /// Isometric force–length relation F_isom(l_CE) (spec §1.1) [–].
@@ -164,7 +173,15 @@ impl Mtu {
         }
         let f_ce = f_max * ((qf + a) / (1.0 - v / (l_opt * b)) - a);
         let f_sde = self.d_se_max * ((1.0 - p.r_se) * (f_ce + f_pee) / f_max + p.r_se) * (w - v);
-        MtuForces { v_ce: v, f_isom, f_ce, f_pee, f_see, f_sde, f_mtu: f_see + f_sde }
+        MtuForces {
+            v_ce: v,
+            f_isom,
+            f_ce,
+            f_pee,
+            f_see,
+            f_sde,
+            f_mtu: f_see + f_sde,
+        }
     }
 }
 
@@ -179,7 +196,11 @@ fn root(c2: f64, c1: f64, c0: f64, plus: bool) -> f64 {
     // big = −(c1 + sign(c1)·√D)/2 never cancels. For c1 ≥ 0 it is the numerator of the
     // minus root (minus = big/c2, plus = c0/big); for c1 < 0 that of the plus root.
     let sq = disc.sqrt();
-    let big = if c1 >= 0.0 { -0.5 * (c1 + sq) } else { -0.5 * (c1 - sq) };
+    let big = if c1 >= 0.0 {
+        -0.5 * (c1 + sq)
+    } else {
+        -0.5 * (c1 - sq)
+    };
     let over_c2 = plus != (c1 >= 0.0);
     let den = if over_c2 { c2 } else { big };
     if den == 0.0 {

@@ -148,25 +148,25 @@ impl MtuParams {
     /// The Haeufle et al. (2014) ESM elbow example (`muscle_param_mus01.m`, model-spec §1.7a).
     pub fn haeufle2014() -> Self {
         Self {
-            f_max: 1420.0,       // Kistemaker 2006
-            l_ce_opt: 0.092,     // Kistemaker 2006
-            delta_w_des: 0.35,   // Mörl 2012
-            delta_w_asc: 0.35,   // Mörl 2012
-            nu_ce_des: 1.5,      // Mörl 2012
-            nu_ce_asc: 3.0,      // Mörl 2012
-            a_rel0: 0.25,        // Günther 1997 p.82
-            b_rel0: 2.25,        // Günther 1997 p.82
-            s_e: 2.0,            // van Soest & Bobbert 1993
-            f_e: 1.5,            // van Soest & Bobbert 1993
-            l_pee0_rel: 0.9,     // Günther 2007
-            nu_pee: 2.5,         // Mörl 2012
-            f_pee: 2.0,          // Mörl 2012
-            l_see0: 0.172,       // Kistemaker 2006
+            f_max: 1420.0,           // Kistemaker 2006
+            l_ce_opt: 0.092,         // Kistemaker 2006
+            delta_w_des: 0.35,       // Mörl 2012
+            delta_w_asc: 0.35,       // Mörl 2012
+            nu_ce_des: 1.5,          // Mörl 2012
+            nu_ce_asc: 3.0,          // Mörl 2012
+            a_rel0: 0.25,            // Günther 1997 p.82
+            b_rel0: 2.25,            // Günther 1997 p.82
+            s_e: 2.0,                // van Soest & Bobbert 1993
+            f_e: 1.5,                // van Soest & Bobbert 1993
+            l_pee0_rel: 0.9,         // Günther 2007
+            nu_pee: 2.5,             // Mörl 2012
+            f_pee: 2.0,              // Mörl 2012
+            l_see0: 0.172,           // Kistemaker 2006
             delta_u_see_nll: 0.0425, // Mörl 2012
             delta_u_see_l: 0.017,    // Mörl 2012
             delta_f_see0: 568.0,
-            d_se: 0.3,           // Mörl 2012
-            r_se: 0.01,          // Mörl 2012
+            d_se: 0.3,  // Mörl 2012
+            r_se: 0.01, // Mörl 2012
         }
     }
 
@@ -192,20 +192,40 @@ impl MtuParams {
         ];
         for (name, v) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err(ModelError::parameter(muscle, name, v, "must be finite and > 0"));
+                return Err(ModelError::parameter(
+                    muscle,
+                    name,
+                    v,
+                    "must be finite and > 0",
+                ));
             }
         }
         let non_negative = [("f_pee", self.f_pee), ("d_se", self.d_se)];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(ModelError::parameter(muscle, name, v, "must be finite and >= 0"));
+                return Err(ModelError::parameter(
+                    muscle,
+                    name,
+                    v,
+                    "must be finite and >= 0",
+                ));
             }
         }
         if !(self.r_se.is_finite() && (0.0..1.0).contains(&self.r_se)) {
-            return Err(ModelError::parameter(muscle, "r_se", self.r_se, "must be in [0, 1)"));
+            return Err(ModelError::parameter(
+                muscle,
+                "r_se",
+                self.r_se,
+                "must be in [0, 1)",
+            ));
         }
         if self.f_e <= 1.0 {
-            return Err(ModelError::parameter(muscle, "f_e", self.f_e, "must be > 1"));
+            return Err(ModelError::parameter(
+                muscle,
+                "f_e",
+                self.f_e,
+                "must be > 1",
+            ));
         }
         if self.l_pee0_rel >= 1.0 + self.delta_w_des {
             return Err(ModelError::parameter(
@@ -238,23 +258,50 @@ pub struct ActivationParams {
 
 impl Default for ActivationParams {
     fn default() -> Self {
-        Self { m: 11.3, c: 1.37e-4, eta: 5.27e4, k: 2.9, q0: 0.005, nu: 3.0 }
+        Self {
+            m: 11.3,
+            c: 1.37e-4,
+            eta: 5.27e4,
+            k: 2.9,
+            q0: 0.005,
+            nu: 3.0,
+        }
     }
 }
 
 impl ActivationParams {
     /// Checks every value for the range in which the equations are defined.
     pub fn validate(&self, muscle: &'static str) -> Result<(), ModelError> {
-        for (name, v) in [("m", self.m), ("c", self.c), ("eta", self.eta), ("nu", self.nu)] {
+        for (name, v) in [
+            ("m", self.m),
+            ("c", self.c),
+            ("eta", self.eta),
+            ("nu", self.nu),
+        ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(ModelError::parameter(muscle, name, v, "must be finite and > 0"));
+                return Err(ModelError::parameter(
+                    muscle,
+                    name,
+                    v,
+                    "must be finite and > 0",
+                ));
             }
         }
         if !(self.k.is_finite() && self.k > 1.0) {
-            return Err(ModelError::parameter(muscle, "k", self.k, "must be finite and > 1"));
+            return Err(ModelError::parameter(
+                muscle,
+                "k",
+                self.k,
+                "must be finite and > 1",
+            ));
         }
         if !(self.q0.is_finite() && self.q0 > 0.0 && self.q0 < 1.0) {
-            return Err(ModelError::parameter(muscle, "q0", self.q0, "must be in (0, 1)"));
+            return Err(ModelError::parameter(
+                muscle,
+                "q0",
+                self.q0,
+                "must be in (0, 1)",
+            ));
         }
         Ok(())
     }
@@ -297,7 +344,10 @@ pub struct ViaEllipse {
 impl ViaEllipse {
     /// The slot vector 2·R_y(α)·(0, 0, h) in the body frame [m].
     pub fn slot(&self) -> [f64; 2] {
-        [2.0 * self.h * self.angle.sin(), 2.0 * self.h * self.angle.cos()]
+        [
+            2.0 * self.h * self.angle.sin(),
+            2.0 * self.h * self.angle.cos(),
+        ]
     }
 }
 
@@ -393,16 +443,30 @@ pub struct ArmParams {
 }
 
 const fn thorax(x: f64, z: f64) -> BodyPoint {
-    BodyPoint { body: Body::Thorax, p: [x, z] }
+    BodyPoint {
+        body: Body::Thorax,
+        p: [x, z],
+    }
 }
 const fn upper(x: f64, z: f64) -> BodyPoint {
-    BodyPoint { body: Body::UpperArm, p: [x, z] }
+    BodyPoint {
+        body: Body::UpperArm,
+        p: [x, z],
+    }
 }
 const fn fore(x: f64, z: f64) -> BodyPoint {
-    BodyPoint { body: Body::Forearm, p: [x, z] }
+    BodyPoint {
+        body: Body::Forearm,
+        p: [x, z],
+    }
 }
 fn ellipse(body: Body, x: f64, z: f64, h: f64, angle_deg: f64) -> ViaEllipse {
-    ViaEllipse { body, r: [x, z], h, angle: angle_deg.to_radians() }
+    ViaEllipse {
+        body,
+        r: [x, z],
+        h,
+        angle: angle_deg.to_radians(),
+    }
 }
 
 impl ArmParams {
@@ -423,7 +487,10 @@ impl ArmParams {
         let paths = [
             PathParams {
                 origin: thorax(0.0, 0.05),
-                ellipses: [ellipse(T, 0.025, 0.04, 1e-4, 0.0), ellipse(U, 0.02, 0.1, 1e-4, 90.0)],
+                ellipses: [
+                    ellipse(T, 0.025, 0.04, 1e-4, 0.0),
+                    ellipse(U, 0.02, 0.1, 1e-4, 90.0),
+                ],
                 insertion: upper(0.01, 0.045),
             },
             PathParams {
@@ -477,8 +544,18 @@ impl ArmParams {
             skeleton: SkeletonParams {
                 // `PM.SegShoulder.p_joint_distal` = (0, −0.1816, 0): the plane y = −0.1816.
                 shoulder: [0.0, 0.0],
-                upper_arm: SegmentParams { mass: 2.10, com: 0.146, length: 0.335, inertia: 0.024 },
-                forearm: SegmentParams { mass: 1.65, com: 0.179, length: 0.263, inertia: 0.025 },
+                upper_arm: SegmentParams {
+                    mass: 2.10,
+                    com: 0.146,
+                    length: 0.335,
+                    inertia: 0.024,
+                },
+                forearm: SegmentParams {
+                    mass: 1.65,
+                    com: 0.179,
+                    length: 0.263,
+                    inertia: 0.025,
+                },
                 gravity: 9.80665,
                 joint_damping: [0.0, 0.0],
                 added_inertia: [0.0, 0.0],
@@ -495,10 +572,20 @@ impl ArmParams {
             for (k, e) in m.path.ellipses.iter().enumerate() {
                 let field = if k == 0 { "ellipse1.h" } else { "ellipse2.h" };
                 if !(e.h.is_finite() && e.h >= 0.0) {
-                    return Err(ModelError::parameter(name, field, e.h, "must be finite and >= 0"));
+                    return Err(ModelError::parameter(
+                        name,
+                        field,
+                        e.h,
+                        "must be finite and >= 0",
+                    ));
                 }
                 if !(e.angle.is_finite() && e.r.iter().all(|v| v.is_finite())) {
-                    return Err(ModelError::parameter(name, field, e.angle, "must be finite"));
+                    return Err(ModelError::parameter(
+                        name,
+                        field,
+                        e.angle,
+                        "must be finite",
+                    ));
                 }
             }
         }
@@ -506,15 +593,30 @@ impl ArmParams {
         for (seg, s) in [("upper_arm", &sk.upper_arm), ("forearm", &sk.forearm)] {
             for (field, v) in [("mass", s.mass), ("com", s.com), ("length", s.length)] {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(ModelError::parameter(seg, field, v, "must be finite and >= 0"));
+                    return Err(ModelError::parameter(
+                        seg,
+                        field,
+                        v,
+                        "must be finite and >= 0",
+                    ));
                 }
             }
             if !(s.inertia.is_finite() && s.inertia > 0.0) {
-                return Err(ModelError::parameter(seg, "inertia", s.inertia, "must be > 0"));
+                return Err(ModelError::parameter(
+                    seg,
+                    "inertia",
+                    s.inertia,
+                    "must be > 0",
+                ));
             }
         }
         if !(sk.gravity.is_finite() && sk.gravity >= 0.0) {
-            return Err(ModelError::parameter("skeleton", "gravity", sk.gravity, "must be >= 0"));
+            return Err(ModelError::parameter(
+                "skeleton",
+                "gravity",
+                sk.gravity,
+                "must be >= 0",
+            ));
         }
         for (j, name) in JOINT_NAMES.iter().enumerate() {
             if !sk.joint_damping[j].is_finite() {

@@ -61,8 +61,16 @@ impl PathState {
 
     /// Force the muscle exerts at path point `i` [N]: pulls toward its neighbours.
     pub fn point_force(&self, i: usize, f_mtu: f64) -> Vec2 {
-        let toward_prev = if i > 0 { scale(self.units[i - 1], -1.0) } else { [0.0, 0.0] };
-        let toward_next = if i + 1 < N_POINTS { self.units[i] } else { [0.0, 0.0] };
+        let toward_prev = if i > 0 {
+            scale(self.units[i - 1], -1.0)
+        } else {
+            [0.0, 0.0]
+        };
+        let toward_next = if i + 1 < N_POINTS {
+            self.units[i]
+        } else {
+            [0.0, 0.0]
+        };
         scale(add(toward_prev, toward_next), f_mtu)
     }
 }
@@ -73,16 +81,28 @@ pub fn solve(path: &PathParams, pose: &Pose) -> PathState {
     let b = pose.world(path.insertion.body, path.insertion.p);
     let e = &path.ellipses;
     let c = [pose.world(e[0].body, e[0].r), pose.world(e[1].body, e[1].r)];
-    let d = [pose.direction(e[0].body, e[0].slot()), pose.direction(e[1].body, e[1].slot())];
+    let d = [
+        pose.direction(e[0].body, e[0].slot()),
+        pose.direction(e[1].body, e[1].slot()),
+    ];
     let s = shortest(a, c, d, b);
-    let points = [a, add(c[0], scale(d[0], s[0])), add(c[1], scale(d[1], s[1])), b];
+    let points = [
+        a,
+        add(c[0], scale(d[0], s[0])),
+        add(c[1], scale(d[1], s[1])),
+        b,
+    ];
     let mut units = [[0.0; 2]; N_POINTS - 1];
     let mut length = 0.0;
     for k in 0..N_POINTS - 1 {
         let v = sub(points[k + 1], points[k]);
         let l = norm(v);
         length += l;
-        units[k] = if l > 0.0 { scale(v, 1.0 / l) } else { [0.0, 0.0] };
+        units[k] = if l > 0.0 {
+            scale(v, 1.0 / l)
+        } else {
+            [0.0, 0.0]
+        };
     }
     // envelope theorem: dl/dθ at fixed, body-fixed points
     let bodies = [path.origin.body, e[0].body, e[1].body, path.insertion.body];
@@ -94,7 +114,13 @@ pub fn solve(path: &PathParams, pose: &Pose) -> PathState {
             *dl += dot(units[k], sub(jac[k + 1][j], jac[k][j]));
         }
     }
-    PathState { s, points, units, length, dlength }
+    PathState {
+        s,
+        points,
+        units,
+        length,
+        dlength,
+    }
 }
 
 /// Total length of the polyline a → c0 + s0 d0 → c1 + s1 d1 → b [m].
@@ -116,43 +142,58 @@ fn one_slot(a: Vec2, c: Vec2, d: Vec2, b: Vec2) -> f64 {
     let sa = dot(n, sub(a, c));
     // reflect b to the other side of the slot's line if it lies on a's side
     let sb = dot(n, sub(b, c));
-    let b2 = if sa * sb > 0.0 { sub(b, scale(n, 2.0 * sb / dd)) } else { b };
+    let b2 = if sa * sb > 0.0 {
+        sub(b, scale(n, 2.0 * sb / dd))
+    } else {
+        b
+    };
     let sb2 = dot(n, sub(b2, c));
     let den = sa - sb2;
-    let x = if den != 0.0 { add(a, scale(sub(b2, a), sa / den)) } else { a };
+    let x = if den != 0.0 {
+        add(a, scale(sub(b2, a), sa / den))
+    } else {
+        a
+    };
     (dot(d, sub(x, c)) / dd).clamp(0.0, 1.0)
 }
 
 /// Slot parameters of the shortest path (projected Newton on a convex function of two
-/// variables in the unit box).
+/// variables in the unit box, from a Gauss–Seidel sweep of the one-slot solutions).
 fn shortest(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2) -> [f64; 2] {
-    let mid1 = add(c[1], scale(d[1], 0.5));
-    let s0 = one_slot(a, c[0], d[0], mid1);
-    let p0 = add(c[0], scale(d[0], s0));
-    let s1 = one_slot(p0, c[1], d[1], b);
-    let mut s = [s0, s1];
-    let mut len = total_length(a, c, d, b, s);
+    let at = |k: usize, sk: f64| add(c[k], scale(d[k], sk));
+    let s0 = one_slot(a, c[0], d[0], at(1, 0.5));
+    let s1 = one_slot(at(0, s0), c[1], d[1], b);
+    let mut s = [one_slot(a, c[0], d[0], at(1, s1)), s1];
+    let mut len = f64::INFINITY;
     for _ in 0..50 {
-        let p0 = add(c[0], scale(d[0], s[0]));
-        let p1 = add(c[1], scale(d[1], s[1]));
+        let p0 = at(0, s[0]);
+        let p1 = at(1, s[1]);
         let v = [sub(p0, a), sub(p1, p0), sub(b, p1)];
         let l = [norm(v[0]), norm(v[1]), norm(v[2])];
-        if l.iter().any(|&x| x == 0.0) {
+        if l.contains(&0.0) {
             break;
         }
-        let u = [scale(v[0], 1.0 / l[0]), scale(v[1], 1.0 / l[1]), scale(v[2], 1.0 / l[2])];
+        len = len.min(l[0] + l[1] + l[2]);
+        let u = [
+            scale(v[0], 1.0 / l[0]),
+            scale(v[1], 1.0 / l[1]),
+            scale(v[2], 1.0 / l[2]),
+        ];
         let g = [dot(d[0], sub(u[0], u[1])), dot(d[1], sub(u[1], u[2]))];
-        // Hessian: (I − u uᵀ)/l = n nᵀ/l in the plane
-        let n = [perp(u[0]), perp(u[1]), perp(u[2])];
-        let dn = |k: usize, i: usize| dot(d[k], n[i]);
-        let h00 = dn(0, 0).powi(2) / l[0] + dn(0, 1).powi(2) / l[1];
-        let h11 = dn(1, 1).powi(2) / l[1] + dn(1, 2).powi(2) / l[2];
-        let h01 = -dn(0, 1) * dn(1, 1) / l[1];
         // active bounds: at a bound with the gradient pushing outward
         let fixed = [
             (s[0] <= 0.0 && g[0] > 0.0) || (s[0] >= 1.0 && g[0] < 0.0),
             (s[1] <= 0.0 && g[1] > 0.0) || (s[1] >= 1.0 && g[1] < 0.0),
         ];
+        if fixed == [true, true] {
+            break;
+        }
+        // Hessian: (I − u uᵀ)/l = n nᵀ/l in the plane
+        let dn = |k: usize, i: usize| dot(d[k], perp(u[i]));
+        let (d00, d01, d11, d12) = (dn(0, 0), dn(0, 1), dn(1, 1), dn(1, 2));
+        let h00 = d00 * d00 / l[0] + d01 * d01 / l[1];
+        let h11 = d11 * d11 / l[1] + d12 * d12 / l[2];
+        let h01 = -d01 * d11 / l[1];
         let newton1 = |gi: f64, hii: f64| {
             if hii > 0.0 {
                 gi / hii
@@ -161,37 +202,54 @@ fn shortest(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2) -> [f64; 2] {
             }
         };
         let step = match fixed {
-            [true, true] => break,
-            [true, false] => [0.0, newton1(g[1], h11)],
+            [true, _] => [0.0, newton1(g[1], h11)],
             [false, true] => [newton1(g[0], h00), 0.0],
             [false, false] => {
                 let det = h00 * h11 - h01 * h01;
                 if det > 1e-12 * h00 * h11 && det > 0.0 {
-                    [(h11 * g[0] - h01 * g[1]) / det, (h00 * g[1] - h01 * g[0]) / det]
+                    [
+                        (h11 * g[0] - h01 * g[1]) / det,
+                        (h00 * g[1] - h01 * g[0]) / det,
+                    ]
                 } else {
                     [newton1(g[0], h00), newton1(g[1], h11)]
                 }
             }
         };
-        // projected step with backtracking on the length
+        let size = step[0].abs().max(step[1].abs());
+        let project = |t: f64| {
+            [
+                (s[0] - t * step[0]).clamp(0.0, 1.0),
+                (s[1] - t * step[1]).clamp(0.0, 1.0),
+            ]
+        };
+        if size <= 1e-6 {
+            // close to the optimum the Newton step of this smooth convex function is safe,
+            // and once it is below 1e-10 the remaining error is below rounding
+            let trial = project(1.0);
+            let moved = (trial[0] - s[0]).abs().max((trial[1] - s[1]).abs());
+            s = trial;
+            if size <= 1e-10 || moved == 0.0 {
+                break;
+            }
+            continue;
+        }
+        // far from it: backtrack on the length
         let mut t = 1.0;
         let mut accepted = None;
         for _ in 0..40 {
-            let trial = [(s[0] - t * step[0]).clamp(0.0, 1.0), (s[1] - t * step[1]).clamp(0.0, 1.0)];
-            let lt = total_length(a, c, d, b, trial);
-            if lt <= len {
-                accepted = Some((trial, lt));
+            let trial = project(t);
+            if total_length(a, c, d, b, trial) <= len {
+                accepted = Some(trial);
                 break;
             }
             t *= 0.5;
         }
-        let Some((trial, lt)) = accepted else { break };
-        let moved = (trial[0] - s[0]).abs().max((trial[1] - s[1]).abs());
-        s = trial;
-        len = lt;
-        if moved <= 1e-14 {
+        let Some(trial) = accepted else { break };
+        if trial == s {
             break;
         }
+        s = trial;
     }
     s
 }

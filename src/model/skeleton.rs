@@ -96,7 +96,12 @@ impl Pose {
         let com_ua = add(shoulder, rotate(ua, [0.0, -sk.upper_arm.com]));
         let elbow = add(shoulder, rotate(ua, [0.0, -sk.upper_arm.length]));
         let com_fa = add(elbow, rotate(fa, [0.0, -sk.forearm.com]));
-        Self { rot: [[1.0, 0.0], ua, fa], origin: [[0.0, 0.0], com_ua, com_fa], shoulder, elbow }
+        Self {
+            rot: [[1.0, 0.0], ua, fa],
+            origin: [[0.0, 0.0], com_ua, com_fa],
+            shoulder,
+            elbow,
+        }
     }
 
     /// World position of a point given in `body`'s frame [m].
@@ -104,6 +109,19 @@ impl Pose {
     pub fn world(&self, body: Body, p: Vec2) -> Vec2 {
         let i = body_index(body);
         add(self.origin[i], rotate(self.rot[i], p))
+    }
+
+    /// (cos, sin) of the elbow angle θ_e, from the absolute angles.
+    #[inline]
+    pub fn elbow_cos_sin(&self) -> Vec2 {
+        let ([cu, su], [cf, sf]) = (self.rot[1], self.rot[2]);
+        [cf * cu + sf * su, sf * cu - cf * su]
+    }
+
+    /// (sin θ_s, sin(θ_s + θ_e)): the gravity arms.
+    #[inline]
+    pub fn absolute_sines(&self) -> Vec2 {
+        [self.rot[1][1], self.rot[2][1]]
     }
 
     /// World direction of a vector given in `body`'s frame.
@@ -155,7 +173,12 @@ impl Skeleton {
             + f.mass * (u.length * u.length + f.com * f.com);
         let b = f.mass * u.length * f.com;
         let m22_0 = f.inertia + f.mass * f.com * f.com;
-        Self { params, m11_0, b, m22_0 }
+        Self {
+            params,
+            m11_0,
+            b,
+            m22_0,
+        }
     }
 
     /// Forearm moment of inertia about the elbow, without additions [kg m²].
@@ -163,18 +186,24 @@ impl Skeleton {
         self.m22_0
     }
 
-    /// Whether the total inertia stays positive definite for every elbow angle with the
-    /// given inertia additions on the upper arm and forearm [kg m²].
-    pub fn inertia_is_positive(&self, added: [f64; N_JOINTS]) -> bool {
+    /// Whether the total inertia stays positive with the given inertia additions on the
+    /// upper arm and forearm [kg m²]: the forearm's about the elbow, and with a free
+    /// shoulder the whole mass matrix for every elbow angle.
+    pub fn inertia_is_positive(&self, added: [f64; N_JOINTS], shoulder_locked: bool) -> bool {
         let e = self.m22_0 + added[1];
         // det M = e (M11_0 − M22_0 + added_s) − b² cos² θ_e, smallest at cos² = 1
-        e > 0.0 && e * (self.m11_0 - self.m22_0 + added[0]) - self.b * self.b > 0.0
+        e > 0.0
+            && (shoulder_locked || e * (self.m11_0 - self.m22_0 + added[0]) - self.b * self.b > 0.0)
     }
 
     /// Mass matrix for elbow angle `theta_e` [rad] with added inertias [kg m²].
     #[inline]
     pub fn mass_matrix(&self, theta_e: f64, added: [f64; N_JOINTS]) -> [[f64; 2]; 2] {
-        let c = theta_e.cos();
+        self.mass_matrix_cos(theta_e.cos(), added)
+    }
+
+    #[inline]
+    fn mass_matrix_cos(&self, c: f64, added: [f64; N_JOINTS]) -> [[f64; 2]; 2] {
         let m22 = self.m22_0 + added[1];
         let m12 = m22 + self.b * c;
         let m11 = self.m11_0 + 2.0 * self.b * c + added[0] + added[1];
@@ -184,13 +213,20 @@ impl Skeleton {
     /// Coriolis/centrifugal plus gravity terms C + G [N m].
     #[inline]
     pub fn bias(&self, theta: [f64; 2], omega: [f64; 2], gravity: bool) -> [f64; 2] {
-        let h = self.b * theta[1].sin();
-        let mut c = [-h * (2.0 * omega[0] * omega[1] + omega[1] * omega[1]), h * omega[0] * omega[0]];
+        self.bias_pose(&Pose::new(&self.params, theta), omega, gravity)
+    }
+
+    #[inline]
+    fn bias_pose(&self, pose: &Pose, omega: [f64; 2], gravity: bool) -> [f64; 2] {
+        let h = self.b * pose.elbow_cos_sin()[1];
+        let mut c = [
+            -h * (2.0 * omega[0] * omega[1] + omega[1] * omega[1]),
+            h * omega[0] * omega[0],
+        ];
         if gravity {
             let g = self.params.gravity;
             let (u, f) = (&self.params.upper_arm, &self.params.forearm);
-            let s1 = theta[0].sin();
-            let s12 = (theta[0] + theta[1]).sin();
+            let [s1, s12] = pose.absolute_sines();
             c[0] += u.mass * g * u.com * s1 + f.mass * g * (u.length * s1 + f.com * s12);
             c[1] += f.mass * g * f.com * s12;
         }
@@ -202,31 +238,29 @@ impl Skeleton {
     #[inline]
     pub fn accelerations(
         &self,
-        theta: [f64; 2],
+        pose: &Pose,
         omega: [f64; 2],
         tau: [f64; 2],
         added: [f64; 2],
         gravity: bool,
         shoulder_locked: bool,
     ) -> [f64; 2] {
-        let m = self.mass_matrix(theta[1], added);
-        let bias = self.bias(theta, omega, gravity);
+        let bias = self.bias_pose(pose, omega, gravity);
         let r = [tau[0] - bias[0], tau[1] - bias[1]];
         if shoulder_locked {
-            [0.0, r[1] / m[1][1]]
+            [0.0, r[1] / (self.m22_0 + added[1])]
         } else {
+            let m = self.mass_matrix_cos(pose.elbow_cos_sin()[0], added);
             let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-            [(m[1][1] * r[0] - m[0][1] * r[1]) / det, (m[0][0] * r[1] - m[1][0] * r[0]) / det]
+            [
+                (m[1][1] * r[0] - m[0][1] * r[1]) / det,
+                (m[0][0] * r[1] - m[1][0] * r[0]) / det,
+            ]
         }
     }
 
     /// Accelerations of the two segment CoMs [m/s²] (upper arm, forearm).
-    pub fn com_accelerations(
-        &self,
-        pose: &Pose,
-        omega: [f64; 2],
-        alpha: [f64; 2],
-    ) -> [Vec2; 2] {
+    pub fn com_accelerations(&self, pose: &Pose, omega: [f64; 2], alpha: [f64; 2]) -> [Vec2; 2] {
         let w_ua = sub(pose.world(Body::UpperArm, [0.0, 0.0]), pose.shoulder);
         let w_upper = sub(pose.elbow, pose.shoulder);
         let w_fa = sub(pose.world(Body::Forearm, [0.0, 0.0]), pose.elbow);
@@ -234,7 +268,10 @@ impl Skeleton {
         let alpha_fa = alpha[0] + alpha[1];
         let point = |w: Vec2, om: f64, al: f64| sub(scale(perp(w), al), scale(w, om * om));
         let a_ua = point(w_ua, omega[0], alpha[0]);
-        let a_fa = add(point(w_upper, omega[0], alpha[0]), point(w_fa, omega_fa, alpha_fa));
+        let a_fa = add(
+            point(w_upper, omega[0], alpha[0]),
+            point(w_fa, omega_fa, alpha_fa),
+        );
         [a_ua, a_fa]
     }
 
@@ -247,11 +284,17 @@ impl Skeleton {
         muscle_force_on: [Vec2; 2],
         gravity: bool,
     ) -> [Vec2; 2] {
-        let g = if gravity { [0.0, -self.params.gravity] } else { [0.0, 0.0] };
+        let g = if gravity {
+            [0.0, -self.params.gravity]
+        } else {
+            [0.0, 0.0]
+        };
         let (m1, m2) = (self.params.upper_arm.mass, self.params.forearm.mass);
         let f_elbow = sub(sub(scale(com_acc[1], m2), scale(g, m2)), muscle_force_on[1]);
-        let f_shoulder =
-            add(sub(sub(scale(com_acc[0], m1), scale(g, m1)), muscle_force_on[0]), f_elbow);
+        let f_shoulder = add(
+            sub(sub(scale(com_acc[0], m1), scale(g, m1)), muscle_force_on[0]),
+            f_elbow,
+        );
         [f_shoulder, f_elbow]
     }
 }

@@ -93,9 +93,15 @@ pub fn integrate<const N: usize>(
         ok &= ok && f.eval(&ys, &mut k4);
         stage(&mut ys, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
         ok &= ok && f.eval(&ys, &mut k5);
-        stage(&mut ys, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+        stage(
+            &mut ys,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        );
         ok &= ok && f.eval(&ys, &mut k6);
-        stage(&mut y1, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+        stage(
+            &mut y1,
+            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
         ok &= ok && f.eval(&y1, &mut k7);
         stats.rhs += 6;
         if !ok {
@@ -107,7 +113,8 @@ pub fn integrate<const N: usize>(
         }
         let mut err = 0.0;
         for i in 0..N {
-            let e = hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let e =
+                hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             let sc = ctl.atol + ctl.rtol * y[i].abs().max(y1[i].abs());
             err += (e / sc) * (e / sc);
         }
@@ -151,7 +158,11 @@ pub fn integrate<const N: usize>(
             reject = false;
             hnew = hnew.min(ctl.h_max);
             // keep the untruncated proposal across a shortened last step
-            *h = if last { hnew.max(h_prop.min(ctl.h_max)) } else { hnew };
+            *h = if last {
+                hnew.max(h_prop.min(ctl.h_max))
+            } else {
+                hnew
+            };
             h_prop = hnew;
             if iasti >= 15 {
                 return Outcome::Stiff;

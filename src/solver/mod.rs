@@ -125,7 +125,9 @@ pub fn integrate<const N: usize>(
 
 /// A first step: small against the interval and the tolerance.
 fn initial_step(span: f64, ctl: &Control) -> f64 {
-    (1e-4 * ctl.rtol.powf(0.2) / 1e-5f64.powf(0.2)).min(span.max(1e-12)).min(ctl.h_max)
+    (1e-4 * ctl.rtol.powf(0.2) / 1e-5f64.powf(0.2))
+        .min(span.max(1e-12))
+        .min(ctl.h_max)
 }
 
 #[cfg(test)]
@@ -148,7 +150,11 @@ mod tests {
         assert_eq!(out, Outcome::Done);
         assert_eq!(t, 1.0);
         assert_eq!(stats.fallbacks, 1, "{stats:?}");
-        assert!(stats.steps < 5_000, "stiff system took {} steps", stats.steps);
+        assert!(
+            stats.steps < 5_000,
+            "stiff system took {} steps",
+            stats.steps
+        );
         assert!((y[1] - (-1f64).exp()).abs() < 1e-6, "y2 = {}", y[1]);
         assert!(y[0].abs() < 1e-6);
     }
@@ -157,7 +163,10 @@ mod tests {
     fn explicit_alone_reports_stiffness() {
         let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
         let mut stats = Stats::default();
-        let ctl = Control { method: Method::Explicit, ..Control::default() };
+        let ctl = Control {
+            method: Method::Explicit,
+            ..Control::default()
+        };
         let out = integrate(&mut stiff, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
         assert_eq!(out, Outcome::Stiff);
         assert!(t > 0.0 && t < 1.0 && y.iter().all(|v| v.is_finite()));
@@ -168,7 +177,10 @@ mod tests {
         for method in [Method::Explicit, Method::Implicit] {
             let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
             let mut stats = Stats::default();
-            let ctl = Control { method, ..Control::default() };
+            let ctl = Control {
+                method,
+                ..Control::default()
+            };
             let mut decay = |y: &[f64; 2], dy: &mut [f64; 2]| {
                 dy[0] = -2.0 * y[0];
                 dy[1] = y[0];
@@ -176,7 +188,11 @@ mod tests {
             };
             let out = integrate(&mut decay, &mut y, &mut t, 0.3, &mut h, &ctl, &mut stats);
             assert_eq!((out, t), (Outcome::Done, 0.3), "{method:?}");
-            assert!((y[0] - (-0.6f64).exp()).abs() < 1e-6, "{method:?}: {}", y[0]);
+            assert!(
+                (y[0] - (-0.6f64).exp()).abs() < 1e-6,
+                "{method:?}: {}",
+                y[0]
+            );
         }
     }
 
@@ -189,9 +205,16 @@ mod tests {
         };
         let (mut y, mut t, mut h) = ([1.0], 0.0, 0.0);
         let mut stats = Stats::default();
-        let ctl = Control { method: Method::Explicit, ..Control::default() };
+        let ctl = Control {
+            method: Method::Explicit,
+            ..Control::default()
+        };
         let out = integrate(&mut refuse, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
         assert!(matches!(out, Outcome::Underflow(_)), "{out:?}");
-        assert!(y[0] >= 0.5 && (t - 2f64.ln()).abs() < 1e-6, "stopped at t = {t}, y = {}", y[0]);
+        assert!(
+            y[0] >= 0.5 && (t - 2f64.ln()).abs() < 1e-6,
+            "stopped at t = {t}, y = {}",
+            y[0]
+        );
     }
 }

@@ -81,7 +81,8 @@ pub fn integrate<const N: usize>(
         let ok1 = f.eval(&y_half, &mut f1);
         stats.rhs += 1;
         let k2: Option<[f64; N]> = if ok1 {
-            solve(core::array::from_fn(|i| f1[i] - k1[i])).map(|v| core::array::from_fn(|i| v[i] + k1[i]))
+            solve(core::array::from_fn(|i| f1[i] - k1[i]))
+                .map(|v| core::array::from_fn(|i| v[i] + k1[i]))
         } else {
             None
         };
@@ -95,7 +96,9 @@ pub fn integrate<const N: usize>(
         let ok2 = f.eval(&y_new, &mut f2);
         stats.rhs += 1;
         let k3: Option<[f64; N]> = if ok2 {
-            solve(core::array::from_fn(|i| f2[i] - e32 * (k2[i] - f1[i]) - 2.0 * (k1[i] - f0[i])))
+            solve(core::array::from_fn(|i| {
+                f2[i] - e32 * (k2[i] - f1[i]) - 2.0 * (k1[i] - f0[i])
+            }))
         } else {
             None
         };
@@ -111,7 +114,11 @@ pub fn integrate<const N: usize>(
             err += (e / sc) * (e / sc);
         }
         let err = (err / N as f64).sqrt();
-        let fac = if err > 0.0 { (0.8 * err.powf(-1.0 / 3.0)).clamp(0.2, 5.0) } else { 5.0 };
+        let fac = if err > 0.0 {
+            (0.8 * err.powf(-1.0 / 3.0)).clamp(0.2, 5.0)
+        } else {
+            5.0
+        };
         if err.is_finite() && err <= 1.0 {
             stats.steps += 1;
             *y = y_new;
@@ -119,11 +126,19 @@ pub fn integrate<const N: usize>(
             *t = if last { t_end } else { *t + hs };
             jac_valid = false;
             let hnew = (hs * fac).min(ctl.h_max);
-            *h = if last { hnew.max(h_prop.min(ctl.h_max)) } else { hnew };
+            *h = if last {
+                hnew.max(h_prop.min(ctl.h_max))
+            } else {
+                hnew
+            };
             h_prop = hnew;
         } else {
             stats.rejected += 1;
-            h_prop = if err.is_finite() { hs * fac.min(0.5) } else { hs * 0.25 };
+            h_prop = if err.is_finite() {
+                hs * fac.min(0.5)
+            } else {
+                hs * 0.25
+            };
         }
     }
 }
@@ -197,6 +212,9 @@ mod tests {
         for i in 0..3 {
             assert!((got[i] - x[i]).abs() < 1e-14, "{got:?}");
         }
-        assert!(Lu::new([[1.0, 2.0], [2.0, 4.0]]).is_none(), "singular accepted");
+        assert!(
+            Lu::new([[1.0, 2.0], [2.0, 4.0]]).is_none(),
+            "singular accepted"
+        );
     }
 }

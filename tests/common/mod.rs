@@ -8,7 +8,9 @@ use std::path::PathBuf;
 
 /// Path of a file in `tests/data/`.
 pub fn data_path(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(rel)
 }
 
 /// One CSV row by column name.
@@ -16,11 +18,18 @@ pub struct Row(pub HashMap<String, String>);
 
 impl Row {
     pub fn f(&self, col: &str) -> f64 {
-        let v = self.0.get(col).unwrap_or_else(|| panic!("column {col} missing"));
-        v.parse().unwrap_or_else(|e| panic!("column {col} = {v:?}: {e}"))
+        let v = self
+            .0
+            .get(col)
+            .unwrap_or_else(|| panic!("column {col} missing"));
+        v.parse()
+            .unwrap_or_else(|e| panic!("column {col} = {v:?}: {e}"))
     }
     pub fn s(&self, col: &str) -> &str {
-        self.0.get(col).map(String::as_str).unwrap_or_else(|| panic!("column {col} missing"))
+        self.0
+            .get(col)
+            .map(String::as_str)
+            .unwrap_or_else(|| panic!("column {col} missing"))
     }
 }
 
@@ -29,10 +38,21 @@ pub fn read_csv(rel: &str) -> Vec<Row> {
     let path = data_path(rel);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap_or_default().split(',').map(str::to_owned).collect();
+    let header: Vec<String> = lines
+        .next()
+        .unwrap_or_default()
+        .split(',')
+        .map(str::to_owned)
+        .collect();
     lines
         .filter(|l| !l.trim().is_empty())
-        .map(|l| Row(header.iter().cloned().zip(l.split(',').map(str::to_owned)).collect()))
+        .map(|l| {
+            Row(header
+                .iter()
+                .cloned()
+                .zip(l.split(',').map(str::to_owned))
+                .collect())
+        })
         .collect()
 }
 
