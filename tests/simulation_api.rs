@@ -7,12 +7,17 @@ use arm26::simulation::{InitialConditions, Simulation};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Counts allocations of this test binary.
+/// Counts the allocations made by threads that armed the counter (tests run in parallel).
 struct Counting;
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ARMED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        if ARMED.with(|a| a.get()) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
@@ -42,6 +47,7 @@ fn simulation_is_send_and_clone() {
 fn stepping_allocates_nothing() {
     let mut s = sim();
     s.step_to(0.05).expect("warm-up");
+    ARMED.with(|a| a.set(true));
     let before = ALLOCS.load(Ordering::SeqCst);
     for (k, t) in [0.1, 0.2, 0.7, 1.0].iter().enumerate() {
         for (i, u) in reference::PHASES[k].iter().enumerate() {
@@ -51,6 +57,7 @@ fn stepping_allocates_nothing() {
         let _ = s.evaluate();
     }
     let after = ALLOCS.load(Ordering::SeqCst);
+    ARMED.with(|a| a.set(false));
     assert_eq!(after - before, 0, "heap allocations while stepping");
 }
 
