@@ -23,6 +23,21 @@ pub struct InitialConditions {
     pub stimulation: [f64; N_MUSCLES],
 }
 
+/// Everything that changes while a simulation runs, for saving and restoring it exactly.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SavedState {
+    /// Time [s].
+    pub t: f64,
+    /// State vector.
+    pub x: State,
+    /// Held inputs.
+    pub inputs: Inputs,
+    /// The integrator's next step proposal [s] (0: none yet).
+    pub h: f64,
+    /// Work counters.
+    pub stats: Stats,
+}
+
 /// A running simulation of the plant. `Send + Clone`.
 #[derive(Debug, Clone)]
 pub struct Simulation {
@@ -106,6 +121,35 @@ impl Simulation {
             return Err(ModelError::input("max_step", control.h_max, "must be > 0"));
         }
         self.control = control;
+        Ok(())
+    }
+
+    /// Everything needed to continue this run bit for bit later.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            t: self.t,
+            x: self.x,
+            inputs: self.inputs,
+            h: self.h,
+            stats: self.stats,
+        }
+    }
+
+    /// Restores a [`SavedState`], after checking that it is finite and admissible.
+    pub fn restore(&mut self, s: &SavedState) -> Result<(), ModelError> {
+        if !(s.t.is_finite() && s.h.is_finite() && s.h >= 0.0) {
+            return Err(ModelError::input("saved time", s.t, "must be finite"));
+        }
+        if let Some(v) = s.x.iter().find(|v| !v.is_finite()) {
+            return Err(ModelError::input("saved state", *v, "must be finite"));
+        }
+        let mut trial = self.clone();
+        trial.set_inputs(&s.inputs)?;
+        trial.t = s.t;
+        trial.x = s.x;
+        trial.h = s.h;
+        trial.stats = s.stats;
+        *self = trial;
         Ok(())
     }
 

@@ -1,0 +1,911 @@
+//! The variable table of `Arm26.fmu`: every variable with its value reference, name,
+//! causality, variability, unit, range, start value and how it is read or written.
+//! fmi2Get*/fmi2Set*, `modelDescription.xml`, the documentation page and the FMU-state
+//! serialization are all derived from [`table`].
+
+use super::vr::*;
+use crate::model::{
+    ActivationParams, ArmParams, Evaluation, MtuParams, MuscleState, JOINT_NAMES, MUSCLE_NAMES,
+    N_ELLIPSES, N_JOINTS, N_MUSCLES,
+};
+use std::sync::OnceLock;
+
+/// Configuration of an instance: everything a parameter can set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Config {
+    /// Plant parameters and options.
+    pub params: ArmParams,
+    /// Relative integrator tolerance [–].
+    pub tolerance: f64,
+    /// Initial joint angles, flexion positive [rad].
+    pub initial_angles: [f64; N_JOINTS],
+    /// Initial joint velocities [rad/s].
+    pub initial_velocities: [f64; N_JOINTS],
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Self {
+            params: ArmParams::default(),
+            tolerance: crate::solver::Control::default().rtol,
+            initial_angles: crate::reference::initial_angles(),
+            initial_velocities: [0.0; N_JOINTS],
+        }
+    }
+}
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Fixed before initialization.
+    Parameter,
+    /// Set by the master at communication points.
+    Input,
+    /// Computed.
+    Output,
+    /// Time.
+    Independent,
+}
+
+/// FMI base type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Type {
+    /// fmi2Real.
+    Real,
+    /// fmi2Boolean.
+    Boolean,
+}
+
+/// Which input slot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputSlot {
+    /// Stimulation of muscle i.
+    Stimulation(usize),
+    /// External torque on joint j.
+    ExternalTorque(usize),
+    /// Extra damping on joint j.
+    ExtraDamping(usize),
+    /// Extra inertia on segment j.
+    ExtraInertia(usize),
+}
+
+/// How a variable is read or written.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// The independent variable.
+    Time,
+    /// A Real field of the configuration.
+    Config(fn(&mut Config) -> &mut f64),
+    /// A Real field of one muscle's MTU parameters.
+    Mtu(usize, fn(&mut MtuParams) -> &mut f64),
+    /// A Real field of one muscle's activation parameters.
+    Activation(usize, fn(&mut ActivationParams) -> &mut f64),
+    /// A Boolean field of the configuration.
+    Flag(fn(&mut Config) -> &mut bool),
+    /// An input slot.
+    Input(InputSlot),
+    /// A joint output.
+    Joint(usize, fn(&Evaluation, usize) -> f64),
+    /// A muscle output.
+    Muscle(usize, fn(&MuscleState) -> f64),
+    /// A contact-force output: muscle, ellipse, component (0 x, 1 z, 2 magnitude).
+    Contact(usize, usize, usize),
+}
+
+/// One scalar variable.
+#[derive(Clone)]
+pub struct Variable {
+    /// Value reference.
+    pub vr: u32,
+    /// Unique name.
+    pub name: String,
+    /// What it is.
+    pub description: String,
+    /// Causality.
+    pub causality: Causality,
+    /// Type.
+    pub ty: Type,
+    /// Unit (declared in the XML's UnitDefinitions), if any.
+    pub unit: Option<&'static str>,
+    /// Lower bound.
+    pub min: Option<f64>,
+    /// Upper bound.
+    pub max: Option<f64>,
+    /// Start value (parameters and inputs; Booleans as 0/1).
+    pub start: Option<f64>,
+    /// Inputs this output depends on directly (value references).
+    pub depends_on: Vec<u32>,
+    /// Access path.
+    pub access: Access,
+}
+
+impl Variable {
+    fn new(
+        vr: u32,
+        name: String,
+        description: String,
+        causality: Causality,
+        access: Access,
+    ) -> Self {
+        Self {
+            vr,
+            name,
+            description,
+            causality,
+            ty: Type::Real,
+            unit: None,
+            min: None,
+            max: None,
+            start: None,
+            depends_on: Vec::new(),
+            access,
+        }
+    }
+    fn unit(mut self, u: &'static str) -> Self {
+        self.unit = Some(u);
+        self
+    }
+    fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+}
+
+/// The units used by the table, with their SI base-unit exponents
+/// (kg, m, s, mol, rad) and factor.
+pub const UNITS: [(&str, [i32; 5], f64); 15] = [
+    ("s", [0, 0, 1, 0, 0], 1.0),
+    ("1/s", [0, 0, -1, 0, 0], 1.0),
+    ("rad", [0, 0, 0, 0, 1], 1.0),
+    ("rad/s", [0, 0, -1, 0, 1], 1.0),
+    ("rad/s2", [0, 0, -2, 0, 1], 1.0),
+    ("m", [0, 1, 0, 0, 0], 1.0),
+    ("m/s", [0, 1, -1, 0, 0], 1.0),
+    ("m/s2", [0, 1, -2, 0, 0], 1.0),
+    ("N", [1, 1, -2, 0, 0], 1.0),
+    ("N.m", [1, 2, -2, 0, 0], 1.0),
+    ("N.m.s/rad", [1, 2, -1, 0, -1], 1.0),
+    ("kg", [1, 0, 0, 0, 0], 1.0),
+    ("kg.m2", [1, 2, 0, 0, 0], 1.0),
+    ("mol/l", [0, -3, 0, 1, 0], 1000.0),
+    ("l/mol", [0, 3, 0, -1, 0], 0.001),
+];
+
+type MtuField = (
+    &'static str,
+    &'static str,
+    Option<&'static str>,
+    fn(&mut MtuParams) -> &mut f64,
+);
+type ActField = (
+    &'static str,
+    &'static str,
+    Option<&'static str>,
+    fn(&mut ActivationParams) -> &mut f64,
+);
+
+/// MTU parameter fields, in value-reference order.
+pub const MTU_FIELDS: [MtuField; 19] = [
+    ("F_max", "maximum isometric CE force", Some("N"), |p| {
+        &mut p.f_max
+    }),
+    ("l_CE_opt", "optimal CE length", Some("m"), |p| {
+        &mut p.l_ce_opt
+    }),
+    (
+        "delta_W_des",
+        "width of the descending force-length limb",
+        None,
+        |p| &mut p.delta_w_des,
+    ),
+    (
+        "delta_W_asc",
+        "width of the ascending force-length limb",
+        None,
+        |p| &mut p.delta_w_asc,
+    ),
+    ("nu_CE_des", "exponent of the descending limb", None, |p| {
+        &mut p.nu_ce_des
+    }),
+    ("nu_CE_asc", "exponent of the ascending limb", None, |p| {
+        &mut p.nu_ce_asc
+    }),
+    ("A_rel0", "Hill constant A_rel,0", None, |p| &mut p.a_rel0),
+    ("B_rel0", "Hill constant B_rel,0", Some("1/s"), |p| {
+        &mut p.b_rel0
+    }),
+    (
+        "S_e",
+        "eccentric/concentric slope ratio at v = 0",
+        None,
+        |p| &mut p.s_e,
+    ),
+    ("F_e", "eccentric force asymptote factor", None, |p| {
+        &mut p.f_e
+    }),
+    (
+        "L_PEE0",
+        "PEE rest length relative to l_CE_opt",
+        None,
+        |p| &mut p.l_pee0_rel,
+    ),
+    ("nu_PEE", "PEE exponent", None, |p| &mut p.nu_pee),
+    (
+        "F_PEE_rel",
+        "PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max",
+        None,
+        |p| &mut p.f_pee,
+    ),
+    ("l_SEE0", "SEE rest length", Some("m"), |p| &mut p.l_see0),
+    (
+        "delta_U_SEE_nll",
+        "relative SEE stretch at the end of the toe region",
+        None,
+        |p| &mut p.delta_u_see_nll,
+    ),
+    (
+        "delta_U_SEE_l",
+        "relative SEE stretch of the linear region",
+        None,
+        |p| &mut p.delta_u_see_l,
+    ),
+    (
+        "delta_F_SEE0",
+        "SEE force at the end of the toe region",
+        Some("N"),
+        |p| &mut p.delta_f_see0,
+    ),
+    ("D_SE", "SDE damping scale", None, |p| &mut p.d_se),
+    ("R_SE", "SDE offset", None, |p| &mut p.r_se),
+];
+
+/// Activation parameter fields, in value-reference order.
+pub const ACTIVATION_FIELDS: [ActField; 6] = [
+    ("hatze_m", "Hatze rate constant m", Some("1/s"), |p| {
+        &mut p.m
+    }),
+    ("hatze_c", "Hatze constant c", Some("mol/l"), |p| &mut p.c),
+    ("hatze_eta", "Hatze constant eta", Some("l/mol"), |p| {
+        &mut p.eta
+    }),
+    ("hatze_k", "Hatze length constant k", None, |p| &mut p.k),
+    ("q0", "minimum activity q0", None, |p| &mut p.q0),
+    ("hatze_nu", "Hatze exponent nu", None, |p| &mut p.nu),
+];
+
+type JointOut = (
+    u32,
+    &'static str,
+    &'static str,
+    &'static str,
+    fn(&Evaluation, usize) -> f64,
+);
+const JOINT_OUTPUTS: [JointOut; 7] = [
+    (
+        ARM26_VR_ANGLE,
+        "angle",
+        "joint angle, flexion (anteversion) positive",
+        "rad",
+        |e, j| e.angle[j],
+    ),
+    (
+        ARM26_VR_VELOCITY,
+        "velocity",
+        "joint angular velocity",
+        "rad/s",
+        |e, j| e.velocity[j],
+    ),
+    (
+        ARM26_VR_ACCELERATION,
+        "acceleration",
+        "joint angular acceleration",
+        "rad/s2",
+        |e, j| e.acceleration[j],
+    ),
+    (
+        ARM26_VR_MUSCLE_TORQUE,
+        "muscle_torque",
+        "net torque of all muscles on the joint, flexion positive",
+        "N.m",
+        |e, j| e.muscle_torque[j],
+    ),
+    (
+        ARM26_VR_CONSTRAINT_FORCE_X,
+        "constraint_force_x",
+        "joint constraint force on the distal segment, world x (anterior)",
+        "N",
+        |e, j| e.constraint_force[j][0],
+    ),
+    (
+        ARM26_VR_CONSTRAINT_FORCE_Z,
+        "constraint_force_z",
+        "joint constraint force on the distal segment, world z (superior)",
+        "N",
+        |e, j| e.constraint_force[j][1],
+    ),
+    (
+        ARM26_VR_CONSTRAINT_FORCE,
+        "constraint_force",
+        "magnitude of the joint constraint force",
+        "N",
+        |e, j| e.constraint_force[j][0].hypot(e.constraint_force[j][1]),
+    ),
+];
+
+type MuscleOut = (
+    u32,
+    &'static str,
+    &'static str,
+    Option<&'static str>,
+    fn(&MuscleState) -> f64,
+);
+const MUSCLE_OUTPUTS: [MuscleOut; 15] = [
+    (
+        ARM26_MUSCLE_U_SEEN,
+        "u_seen",
+        "stimulation after clamping to [0, 1] (paper eq. 1)",
+        None,
+        |m| m.stimulation,
+    ),
+    (
+        ARM26_MUSCLE_GAMMA,
+        "gamma",
+        "Hatze gamma (relative free Ca2+ concentration)",
+        None,
+        |m| m.gamma,
+    ),
+    (
+        ARM26_MUSCLE_ACTIVATION,
+        "activation",
+        "activity q that drives the CE",
+        None,
+        |m| m.activation,
+    ),
+    (
+        ARM26_MUSCLE_L_CE,
+        "l_CE",
+        "contractile element length",
+        Some("m"),
+        |m| m.l_ce,
+    ),
+    (
+        ARM26_MUSCLE_V_CE,
+        "v_CE",
+        "contractile element velocity (negative: shortening)",
+        Some("m/s"),
+        |m| m.forces.v_ce,
+    ),
+    (
+        ARM26_MUSCLE_L_MTU,
+        "l_MTU",
+        "muscle-tendon unit length along the via-ellipse path",
+        Some("m"),
+        |m| m.l_mtu,
+    ),
+    (
+        ARM26_MUSCLE_V_MTU,
+        "v_MTU",
+        "muscle-tendon unit lengthening velocity",
+        Some("m/s"),
+        |m| m.v_mtu,
+    ),
+    (
+        ARM26_MUSCLE_F_MTU,
+        "F_MTU",
+        "muscle-tendon unit force",
+        Some("N"),
+        |m| m.forces.f_mtu,
+    ),
+    (
+        ARM26_MUSCLE_F_CE,
+        "F_CE",
+        "contractile element force",
+        Some("N"),
+        |m| m.forces.f_ce,
+    ),
+    (
+        ARM26_MUSCLE_F_PEE,
+        "F_PEE",
+        "parallel elastic element force",
+        Some("N"),
+        |m| m.forces.f_pee,
+    ),
+    (
+        ARM26_MUSCLE_F_SEE,
+        "F_SEE",
+        "serial elastic element force",
+        Some("N"),
+        |m| m.forces.f_see,
+    ),
+    (
+        ARM26_MUSCLE_F_SDE,
+        "F_SDE",
+        "serial damping element force",
+        Some("N"),
+        |m| m.forces.f_sde,
+    ),
+    (
+        ARM26_MUSCLE_F_ISOM,
+        "F_isom",
+        "isometric force-length factor",
+        None,
+        |m| m.forces.f_isom,
+    ),
+    (
+        ARM26_MUSCLE_MOMENT_ARM_SHOULDER,
+        "moment_arm_shoulder",
+        "moment arm about the shoulder, positive = anteverting",
+        Some("m"),
+        |m| m.moment_arm[0],
+    ),
+    (
+        ARM26_MUSCLE_MOMENT_ARM_ELBOW,
+        "moment_arm_elbow",
+        "moment arm about the elbow, positive = flexing",
+        Some("m"),
+        |m| m.moment_arm[1],
+    ),
+];
+
+/// Accessor of a Real configuration field.
+type RealField = fn(&mut Config) -> &mut f64;
+/// Accessor of a Boolean configuration field.
+type FlagField = fn(&mut Config) -> &mut bool;
+
+fn build() -> Vec<Variable> {
+    use Causality::*;
+    let mut v = Vec::new();
+    let mut time = Variable::new(
+        ARM26_VR_TIME,
+        "time".into(),
+        "simulation time".into(),
+        Independent,
+        Access::Time,
+    );
+    time.unit = Some("s");
+    v.push(time);
+    let defaults = Config::default();
+    let joint_inputs = [
+        (
+            ARM26_VR_EXTERNAL_TORQUE,
+            "external_torque",
+            "external torque on the joint (perturbation, exoskeleton), flexion positive",
+            "N.m",
+        ),
+        (
+            ARM26_VR_EXTRA_DAMPING,
+            "extra_damping",
+            "extra viscous damping on the joint, torque -b*velocity",
+            "N.m.s/rad",
+        ),
+        (
+            ARM26_VR_EXTRA_INERTIA,
+            "extra_inertia",
+            "extra rotational inertia carried by the distal segment (total must stay positive)",
+            "kg.m2",
+        ),
+    ];
+    // inputs
+    for (i, m) in MUSCLE_NAMES.iter().enumerate() {
+        let mut x = Variable::new(
+            ARM26_VR_STIMULATION + i as u32,
+            format!("{m}.u"),
+            "neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)"
+                .into(),
+            Input,
+            Access::Input(InputSlot::Stimulation(i)),
+        )
+        .range(Some(0.0), Some(1.0));
+        x.start = Some(crate::reference::PHASES[0][i]);
+        v.push(x);
+    }
+    for (base, field, desc, unit) in joint_inputs {
+        for (j, joint) in JOINT_NAMES.iter().enumerate() {
+            let slot = match field {
+                "external_torque" => InputSlot::ExternalTorque(j),
+                "extra_damping" => InputSlot::ExtraDamping(j),
+                _ => InputSlot::ExtraInertia(j),
+            };
+            let mut x = Variable::new(
+                base + j as u32,
+                format!("{joint}.{field}"),
+                desc.into(),
+                Input,
+                Access::Input(slot),
+            )
+            .unit(unit);
+            x.start = Some(0.0);
+            v.push(x);
+        }
+    }
+    let direct: Vec<u32> = (0..N_JOINTS as u32)
+        .flat_map(|j| {
+            [
+                ARM26_VR_EXTERNAL_TORQUE + j,
+                ARM26_VR_EXTRA_DAMPING + j,
+                ARM26_VR_EXTRA_INERTIA + j,
+            ]
+        })
+        .collect();
+    // joint outputs
+    for (base, field, desc, unit, f) in JOINT_OUTPUTS {
+        for (j, joint) in JOINT_NAMES.iter().enumerate() {
+            let mut x = Variable::new(
+                base + j as u32,
+                format!("{joint}.{field}"),
+                desc.into(),
+                Output,
+                Access::Joint(j, f),
+            )
+            .unit(unit);
+            // accelerations and constraint forces feed the joint inputs straight through
+            if matches!(
+                base,
+                ARM26_VR_ACCELERATION
+                    | ARM26_VR_CONSTRAINT_FORCE_X
+                    | ARM26_VR_CONSTRAINT_FORCE_Z
+                    | ARM26_VR_CONSTRAINT_FORCE
+            ) {
+                x.depends_on = direct.clone();
+            }
+            v.push(x);
+        }
+    }
+    // muscle outputs
+    for (i, m) in MUSCLE_NAMES.iter().enumerate() {
+        let block = ARM26_VR_MUSCLE_OUTPUTS + i as u32 * ARM26_VR_MUSCLE_STRIDE;
+        for (off, field, desc, unit, f) in MUSCLE_OUTPUTS {
+            let mut x = Variable::new(
+                block + off,
+                format!("{m}.{field}"),
+                desc.into(),
+                Output,
+                Access::Muscle(i, f),
+            );
+            x.unit = unit;
+            if off == ARM26_MUSCLE_U_SEEN {
+                x.depends_on = vec![ARM26_VR_STIMULATION + i as u32];
+            }
+            v.push(x);
+        }
+        for k in 0..N_ELLIPSES {
+            for (c, suffix, what) in [
+                (0, "_x", "world x component"),
+                (1, "_z", "world z component"),
+                (2, "", "magnitude"),
+            ] {
+                let vr = block + ARM26_MUSCLE_CONTACT_FORCE + 3 * k as u32 + c as u32;
+                let desc = format!("muscle-bone contact force at via-ellipse {}, {what} (0 when the ellipse is inactive)", k + 1);
+                v.push(
+                    Variable::new(
+                        vr,
+                        format!("{m}.ellipse{}.contact_force{suffix}", k + 1),
+                        desc,
+                        Output,
+                        Access::Contact(i, k, c),
+                    )
+                    .unit("N"),
+                );
+            }
+        }
+    }
+    // parameters
+    let flags: [(u32, &str, &str, FlagField); 3] = [
+        (
+            ARM26_VR_SHOULDER_LOCKED,
+            "shoulder.locked",
+            "lock the shoulder at shoulder.locked_angle (the paper's experiments)",
+            |c| &mut c.params.options.shoulder_locked,
+        ),
+        (
+            ARM26_VR_GRAVITY_ON,
+            "gravity",
+            "apply gravity along -z (false: horizontal plane)",
+            |c| &mut c.params.options.gravity,
+        ),
+        (
+            ARM26_VR_MUSCLES_ACTIVE,
+            "muscles_active",
+            "muscles produce force (false: the torque-driven comparison model)",
+            |c| &mut c.params.options.muscles,
+        ),
+    ];
+    for (vr, name, desc, f) in flags {
+        let mut d = defaults.clone();
+        let mut x = Variable::new(vr, name.into(), desc.into(), Parameter, Access::Flag(f));
+        x.ty = Type::Boolean;
+        x.start = Some(f64::from(u8::from(*f(&mut d))));
+        v.push(x);
+    }
+    type ConfigField = (
+        u32,
+        String,
+        String,
+        Option<&'static str>,
+        Option<f64>,
+        Option<f64>,
+        fn(&mut Config) -> &mut f64,
+    );
+    let mut cfg: Vec<ConfigField> = vec![
+        (
+            ARM26_VR_SHOULDER_LOCKED_ANGLE,
+            "shoulder.locked_angle".into(),
+            "shoulder anteversion angle when locked (paper: 30 deg)".into(),
+            Some("rad"),
+            None,
+            None,
+            |c| &mut c.params.options.shoulder_angle,
+        ),
+        (
+            ARM26_VR_TOLERANCE,
+            "tolerance".into(),
+            "relative tolerance of the integrator (absolute: 1e-3 of it)".into(),
+            None,
+            Some(1e-12),
+            Some(1e-2),
+            |c| &mut c.tolerance,
+        ),
+        (
+            ARM26_VR_GRAVITY_ACCELERATION,
+            "gravity_acceleration".into(),
+            "gravitational acceleration".into(),
+            Some("m/s2"),
+            Some(0.0),
+            None,
+            |c| &mut c.params.skeleton.gravity,
+        ),
+        (
+            ARM26_VR_INITIAL_ANGLE,
+            "shoulder.initial_angle".into(),
+            "initial shoulder angle (ignored when locked)".into(),
+            Some("rad"),
+            None,
+            None,
+            |c| &mut c.initial_angles[0],
+        ),
+        (
+            ARM26_VR_INITIAL_ANGLE + 1,
+            "elbow.initial_angle".into(),
+            "initial elbow flexion angle".into(),
+            Some("rad"),
+            None,
+            None,
+            |c| &mut c.initial_angles[1],
+        ),
+        (
+            ARM26_VR_INITIAL_VELOCITY,
+            "shoulder.initial_velocity".into(),
+            "initial shoulder velocity (ignored when locked)".into(),
+            Some("rad/s"),
+            None,
+            None,
+            |c| &mut c.initial_velocities[0],
+        ),
+        (
+            ARM26_VR_INITIAL_VELOCITY + 1,
+            "elbow.initial_velocity".into(),
+            "initial elbow velocity".into(),
+            Some("rad/s"),
+            None,
+            None,
+            |c| &mut c.initial_velocities[1],
+        ),
+        (
+            ARM26_VR_JOINT_DAMPING,
+            "shoulder.damping".into(),
+            "passive viscous shoulder damping".into(),
+            Some("N.m.s/rad"),
+            None,
+            None,
+            |c| &mut c.params.skeleton.joint_damping[0],
+        ),
+        (
+            ARM26_VR_JOINT_DAMPING + 1,
+            "elbow.damping".into(),
+            "passive viscous elbow damping (e.g. the exoskeleton's)".into(),
+            Some("N.m.s/rad"),
+            None,
+            None,
+            |c| &mut c.params.skeleton.joint_damping[1],
+        ),
+        (
+            ARM26_VR_ADDED_INERTIA,
+            "upper_arm.added_inertia".into(),
+            "rotational inertia added to the upper arm (exoskeleton)".into(),
+            Some("kg.m2"),
+            None,
+            None,
+            |c| &mut c.params.skeleton.added_inertia[0],
+        ),
+        (
+            ARM26_VR_ADDED_INERTIA + 1,
+            "forearm.added_inertia".into(),
+            "rotational inertia added to the forearm (exoskeleton, Bhanpuri 2014)".into(),
+            Some("kg.m2"),
+            None,
+            None,
+            |c| &mut c.params.skeleton.added_inertia[1],
+        ),
+    ];
+    let segs: [(u32, &str, [RealField; 4]); 2] = [
+        (
+            ARM26_VR_UPPER_ARM,
+            "upper_arm",
+            [
+                |c| &mut c.params.skeleton.upper_arm.mass,
+                |c| &mut c.params.skeleton.upper_arm.com,
+                |c| &mut c.params.skeleton.upper_arm.length,
+                |c| &mut c.params.skeleton.upper_arm.inertia,
+            ],
+        ),
+        (
+            ARM26_VR_FOREARM,
+            "forearm",
+            [
+                |c| &mut c.params.skeleton.forearm.mass,
+                |c| &mut c.params.skeleton.forearm.com,
+                |c| &mut c.params.skeleton.forearm.length,
+                |c| &mut c.params.skeleton.forearm.inertia,
+            ],
+        ),
+    ];
+    for (base, seg, fs) in segs {
+        let fields = [
+            ("mass", "mass", "kg"),
+            ("com", "distance of the CoM from the proximal joint", "m"),
+            (
+                "length",
+                "joint-to-joint length (forearm: to the wrist)",
+                "m",
+            ),
+            ("inertia", "moment of inertia about the CoM", "kg.m2"),
+        ];
+        for (k, (field, desc, unit)) in fields.iter().enumerate() {
+            cfg.push((
+                base + k as u32,
+                format!("{seg}.{field}"),
+                format!("{seg} {desc}"),
+                Some(unit),
+                Some(0.0),
+                None,
+                fs[k],
+            ));
+        }
+    }
+    for (vr, name, desc, unit, min, max, f) in cfg {
+        let mut d = defaults.clone();
+        let mut x = Variable::new(vr, name, desc, Parameter, Access::Config(f)).range(min, max);
+        x.unit = unit;
+        x.start = Some(*f(&mut d));
+        v.push(x);
+    }
+    for (i, m) in MUSCLE_NAMES.iter().enumerate() {
+        let block = ARM26_VR_MUSCLE_PARAMS + i as u32 * ARM26_VR_MUSCLE_STRIDE;
+        for (k, (field, desc, unit, f)) in MTU_FIELDS.iter().enumerate() {
+            let mut p = defaults.params.muscles[i].mtu;
+            let mut x = Variable::new(
+                block + k as u32,
+                format!("{m}.{field}"),
+                format!("{m}: {desc}"),
+                Parameter,
+                Access::Mtu(i, *f),
+            );
+            x.unit = *unit;
+            x.start = Some(*f(&mut p));
+            v.push(x);
+        }
+        for (k, (field, desc, unit, f)) in ACTIVATION_FIELDS.iter().enumerate() {
+            let mut p = defaults.params.muscles[i].activation;
+            let vr = block + ARM26_MUSCLE_ACTIVATION_PARAMS + k as u32;
+            let mut x = Variable::new(
+                vr,
+                format!("{m}.{field}"),
+                format!("{m}: {desc}"),
+                Parameter,
+                Access::Activation(i, *f),
+            );
+            x.unit = *unit;
+            x.start = Some(*f(&mut p));
+            v.push(x);
+        }
+    }
+    v
+}
+
+/// The table, in the order of `ModelVariables` (1-based XML index = position + 1).
+pub fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// Position in [`table`] of the variable with value reference `vr` and type `ty`.
+pub fn lookup(vr: u32, ty: Type) -> Option<&'static Variable> {
+    static INDEX: OnceLock<std::collections::HashMap<(u32, bool), usize>> = OnceLock::new();
+    let index = INDEX.get_or_init(|| {
+        table()
+            .iter()
+            .enumerate()
+            .map(|(k, v)| ((v.vr, v.ty == Type::Boolean), k))
+            .collect()
+    });
+    index.get(&(vr, ty == Type::Boolean)).map(|&k| &table()[k])
+}
+
+/// Reads a parameter or input value from a configuration and input set.
+pub fn read_setting(
+    var: &Variable,
+    cfg: &mut Config,
+    inputs: &crate::model::Inputs,
+) -> Option<f64> {
+    Some(match var.access {
+        Access::Config(f) => *f(cfg),
+        Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu),
+        Access::Activation(i, f) => *f(&mut cfg.params.muscles[i].activation),
+        Access::Flag(f) => f64::from(u8::from(*f(cfg))),
+        Access::Input(slot) => match slot {
+            InputSlot::Stimulation(i) => inputs.stimulation[i],
+            InputSlot::ExternalTorque(j) => inputs.external_torque[j],
+            InputSlot::ExtraDamping(j) => inputs.extra_damping[j],
+            InputSlot::ExtraInertia(j) => inputs.extra_inertia[j],
+        },
+        _ => return None,
+    })
+}
+
+/// Reads an output from an evaluation.
+pub fn read_output(var: &Variable, ev: &Evaluation) -> Option<f64> {
+    Some(match var.access {
+        Access::Joint(j, f) => f(ev, j),
+        Access::Muscle(i, f) => f(&ev.muscles[i]),
+        Access::Contact(i, k, c) => {
+            let v = ev.muscles[i].contact_force[k];
+            match c {
+                0 => v[0],
+                1 => v[1],
+                _ => v[0].hypot(v[1]),
+            }
+        }
+        _ => return None,
+    })
+}
+
+const _: () = assert!(
+    N_MUSCLES as u32 * ARM26_VR_MUSCLE_STRIDE + ARM26_VR_MUSCLE_OUTPUTS <= ARM26_VR_SHOULDER_LOCKED
+);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_and_value_references_are_unique() {
+        let t = table();
+        let mut names: Vec<&str> = t.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), t.len(), "duplicate names");
+        let mut vrs: Vec<(u32, bool)> = t.iter().map(|v| (v.vr, v.ty == Type::Boolean)).collect();
+        vrs.sort_unstable();
+        vrs.dedup();
+        assert_eq!(vrs.len(), t.len(), "duplicate value references");
+        for v in t {
+            assert_eq!(
+                lookup(v.vr, v.ty).map(|x| x.name.as_str()),
+                Some(v.name.as_str())
+            );
+        }
+    }
+
+    #[test]
+    fn parameters_and_inputs_have_starts_outputs_none() {
+        for v in table() {
+            match v.causality {
+                Causality::Parameter | Causality::Input => assert!(v.start.is_some(), "{}", v.name),
+                Causality::Output | Causality::Independent => {
+                    assert!(v.start.is_none(), "{}", v.name)
+                }
+            }
+        }
+    }
+}
