@@ -4,8 +4,10 @@
 //! semi-axis H in the movement plane, so in the plane each ring is a straight slot from
 //! `r` to `r + 2 R_y(α) H` (spec §4.2). The muscle line runs origin → slot 1 → slot 2 →
 //! insertion and takes the shortest such polyline: with one parameter s_k ∈ [0, 1] per
-//! slot, l_MTU(θ) = min_s L(s, θ), a convex problem solved here to machine precision by a
-//! projected Newton iteration started from the closed-form one-slot solutions.
+//! slot, l_MTU(θ) = min_s L(s, θ), a convex problem solved here to machine precision:
+//! alternating closed-form one-slot minimisations, which end exactly once a slot parameter
+//! sits at a bound (the usual case), and a projected Newton iteration where both stay in
+//! the interior.
 //!
 //! Outputs for given joint angles: the four path points [m], l_MTU [m], its analytic
 //! derivative ∂l_MTU/∂θ_j [m/rad] (by the envelope theorem, the partial derivative at the
@@ -131,39 +133,66 @@ fn total_length(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2, s: [f64; 2]) -> f6
     norm(sub(p0, a)) + norm(sub(p1, p0)) + norm(sub(b, p1))
 }
 
-/// The point of the slot c + s d, s ∈ [0, 1], on the shortest path from `a` to `b` through it.
+/// The point of the slot c + s d, s ∈ [0, 1], on the shortest path from `a` to `b` through
+/// it; `inv_dd` = 1 / |d|² (0.5 for a degenerate slot, `dd == 0`).
 #[inline]
-fn one_slot(a: Vec2, c: Vec2, d: Vec2, b: Vec2) -> f64 {
-    let dd = dot(d, d);
-    if dd == 0.0 {
+fn one_slot(a: Vec2, c: Vec2, d: Vec2, inv_dd: f64, b: Vec2) -> f64 {
+    if !inv_dd.is_finite() {
         return 0.5;
     }
     let n = perp(d);
     let sa = dot(n, sub(a, c));
     // reflect b to the other side of the slot's line if it lies on a's side
     let sb = dot(n, sub(b, c));
+    let sb2 = if sa * sb > 0.0 { -sb } else { sb };
     let b2 = if sa * sb > 0.0 {
-        sub(b, scale(n, 2.0 * sb / dd))
+        sub(b, scale(n, 2.0 * sb * inv_dd))
     } else {
         b
     };
-    let sb2 = dot(n, sub(b2, c));
     let den = sa - sb2;
     let x = if den != 0.0 {
         add(a, scale(sub(b2, a), sa / den))
     } else {
         a
     };
-    (dot(d, sub(x, c)) / dd).clamp(0.0, 1.0)
+    (dot(d, sub(x, c)) * inv_dd).clamp(0.0, 1.0)
 }
 
-/// Slot parameters of the shortest path (projected Newton on a convex function of two
-/// variables in the unit box, from a Gauss–Seidel sweep of the one-slot solutions).
+/// Alternating exact one-slot minimisations before Newton takes over.
+const SWEEPS: usize = 3;
+
+/// Slot parameters of the shortest path.
+///
+/// Alternating exact minimisation over one slot parameter with the other held (the closed
+/// form of `one_slot`) until neither changes: then each coordinate is optimal given the
+/// other, which for a convex, differentiable function on a box is the KKT condition, so the
+/// optimum. That settles every case with a slot parameter at a bound in two or three
+/// sweeps; with both in the interior the sweeps converge only linearly and the projected
+/// Newton iteration finishes the job.
 fn shortest(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2) -> [f64; 2] {
     let at = |k: usize, sk: f64| add(c[k], scale(d[k], sk));
-    let s0 = one_slot(a, c[0], d[0], at(1, 0.5));
-    let s1 = one_slot(at(0, s0), c[1], d[1], b);
-    let mut s = [one_slot(a, c[0], d[0], at(1, s1)), s1];
+    let inv_dd = [1.0 / dot(d[0], d[0]), 1.0 / dot(d[1], d[1])];
+    let mut s0 = one_slot(a, c[0], d[0], inv_dd[0], at(1, 0.5));
+    let mut s1 = one_slot(at(0, s0), c[1], d[1], inv_dd[1], b);
+    for _ in 0..SWEEPS {
+        let t0 = one_slot(a, c[0], d[0], inv_dd[0], at(1, s1));
+        if t0 == s0 {
+            return [s0, s1];
+        }
+        s0 = t0;
+        let t1 = one_slot(at(0, s0), c[1], d[1], inv_dd[1], b);
+        if t1 == s1 {
+            return [s0, s1];
+        }
+        s1 = t1;
+    }
+    newton(a, c, d, b, [s0, s1])
+}
+
+/// Projected Newton on the convex length function in the unit box, from `s`.
+fn newton(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2, mut s: [f64; 2]) -> [f64; 2] {
+    let at = |k: usize, sk: f64| add(c[k], scale(d[k], sk));
     let mut len = f64::INFINITY;
     for _ in 0..50 {
         let p0 = at(0, s[0]);
