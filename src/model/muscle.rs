@@ -34,6 +34,45 @@ pub(crate) fn pow_fast(x: f64, e: f64) -> f64 {
     }
 }
 
+/// An exponent of the force–length curves, classified once so that evaluating `x^e` is
+/// a branch on an integer instead of a chain of float compares (same values as `pow_fast`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Exponent {
+    ThreeHalves,
+    FiveHalves,
+    Three,
+    Two,
+    Other(f64),
+}
+
+impl Exponent {
+    fn new(e: f64) -> Self {
+        if e == 1.5 {
+            Self::ThreeHalves
+        } else if e == 2.5 {
+            Self::FiveHalves
+        } else if e == 3.0 {
+            Self::Three
+        } else if e == 2.0 {
+            Self::Two
+        } else {
+            Self::Other(e)
+        }
+    }
+
+    /// `x^e` for `x` ≥ 0, as [`pow_fast`].
+    #[inline]
+    fn pow(self, x: f64) -> f64 {
+        match self {
+            Self::ThreeHalves => x * x.sqrt(),
+            Self::FiveHalves => x * x * x.sqrt(),
+            Self::Three => x * x * x,
+            Self::Two => x * x,
+            Self::Other(e) => x.powf(e),
+        }
+    }
+}
+
 /// A muscle–tendon unit: its parameters with the derived constants of spec §1.2–1.5.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mtu {
@@ -53,6 +92,31 @@ pub struct Mtu {
     pub k_see_l: f64,
     /// Maximum SDE damping d_SE,max [N s/m].
     pub d_se_max: f64,
+    /// Reciprocals and products of the parameters, so an evaluation divides twice.
+    fast: Fast,
+}
+
+/// Derived constants of the hot path (reciprocals, products; each a rounding of the
+/// quantity the spec writes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Fast {
+    /// 1 / l_CE,opt [1/m].
+    inv_l_opt: f64,
+    /// 1 / F_max [1/N].
+    inv_f_max: f64,
+    /// 1 / ΔW_des and 1 / ΔW_asc [–].
+    inv_w: [f64; 2],
+    /// ν_CE,des, ν_CE,asc, ν_PEE, ν_SEE.
+    nu: [Exponent; 4],
+    /// A_rel,0 / 4 and B_rel,0 / 7 [–].
+    a_q: f64,
+    b_q: f64,
+    /// 1 − R_SE [–].
+    one_minus_r: f64,
+    /// l_CE,opt · d_SE,max [N s].
+    l_d: f64,
+    /// (1 − F_e) / S_e [–].
+    ecc: f64,
 }
 
 /// Every quantity of one MTU evaluation.
@@ -85,6 +149,22 @@ impl Mtu {
         let k_see_nl = p.delta_f_see0 / (p.delta_u_see_nll * p.l_see0).powf(nu_see);
         let k_see_l = p.delta_f_see0 / (p.delta_u_see_l * p.l_see0);
         let d_se_max = p.d_se * p.f_max * p.a_rel0 / (p.l_ce_opt * p.b_rel0);
+        let fast = Fast {
+            inv_l_opt: 1.0 / p.l_ce_opt,
+            inv_f_max: 1.0 / p.f_max,
+            inv_w: [1.0 / p.delta_w_des, 1.0 / p.delta_w_asc],
+            nu: [
+                Exponent::new(p.nu_ce_des),
+                Exponent::new(p.nu_ce_asc),
+                Exponent::new(p.nu_pee),
+                Exponent::new(nu_see),
+            ],
+            a_q: p.a_rel0 / 4.0,
+            b_q: p.b_rel0 / 7.0,
+            one_minus_r: 1.0 - p.r_se,
+            l_d: p.l_ce_opt * d_se_max,
+            ecc: (1.0 - p.f_e) / p.s_e,
+        };
         Self {
             params: p,
             l_pee0,
@@ -94,27 +174,24 @@ impl Mtu {
             k_see_nl,
             k_see_l,
             d_se_max,
+            fast,
         }
     }
 
     /// Isometric force–length relation F_isom(l_CE) (spec §1.1) [–].
     #[inline]
     pub fn f_isom(&self, l_ce: f64) -> f64 {
-        let p = &self.params;
-        let x = l_ce / p.l_ce_opt - 1.0;
-        let (w, nu) = if x >= 0.0 {
-            (p.delta_w_des, p.nu_ce_des)
-        } else {
-            (p.delta_w_asc, p.nu_ce_asc)
-        };
-        (-pow_fast((x / w).abs(), nu)).exp()
+        let fast = &self.fast;
+        let x = l_ce * fast.inv_l_opt - 1.0;
+        let k = usize::from(x < 0.0);
+        (-fast.nu[k].pow((x * fast.inv_w[k]).abs())).exp()
     }
 
     /// PEE force F_PEE(l_CE) (spec §1.2) [N].
     #[inline]
     pub fn f_pee(&self, l_ce: f64) -> f64 {
         if l_ce >= self.l_pee0 {
-            self.k_pee * pow_fast(l_ce - self.l_pee0, self.params.nu_pee)
+            self.k_pee * self.fast.nu[2].pow(l_ce - self.l_pee0)
         } else {
             0.0
         }
@@ -127,7 +204,7 @@ impl Mtu {
         if l_see <= l0 {
             0.0
         } else if l_see < self.l_see_nll {
-            self.k_see_nl * pow_fast(l_see - l0, self.nu_see)
+            self.k_see_nl * self.fast.nu[3].pow(l_see - l0)
         } else {
             self.params.delta_f_see0 + self.k_see_l * (l_see - self.l_see_nll)
         }
@@ -138,6 +215,7 @@ impl Mtu {
     /// `l_mtu` [m], `dl_mtu` = l̇_MTU [m/s], `l_ce` [m], `q` = activity [–] (≥ q0 > 0).
     pub fn evaluate(&self, l_mtu: f64, dl_mtu: f64, l_ce: f64, q: f64) -> MtuForces {
         let p = &self.params;
+        let fast = &self.fast;
         let f_max = p.f_max;
         let l_opt = p.l_ce_opt;
         let f_isom = self.f_isom(l_ce);
@@ -145,17 +223,18 @@ impl Mtu {
         let f_see = self.f_see((l_mtu - l_ce).abs());
         let w = dl_mtu;
         let qf = q * f_isom;
-        let pee_rel = f_pee / f_max;
+        let pee_rel = f_pee * fast.inv_f_max;
+        let omr = fast.one_minus_r;
 
         // concentric Hill constants (spec §1.4)
         let l_a = if l_ce < l_opt { 1.0 } else { f_isom };
-        let a_rel = l_a * p.a_rel0 * (1.0 + 3.0 * q) / 4.0;
-        let b_rel = p.b_rel0 * (3.0 + 4.0 * q) / 7.0;
+        let a_rel = l_a * fast.a_q * (1.0 + 3.0 * q);
+        let b_rel = fast.b_q * (3.0 + 4.0 * q);
 
         // coefficients of C2 v² + C1 v + C0 = 0 (spec §1.6)
         let coefficients = |a: f64, b: f64| {
-            let d0 = l_opt * b * self.d_se_max * (p.r_se + (1.0 - p.r_se) * (qf + pee_rel));
-            let c2 = self.d_se_max * (p.r_se - (a - pee_rel) * (1.0 - p.r_se));
+            let d0 = b * fast.l_d * (p.r_se + omr * (qf + pee_rel));
+            let c2 = self.d_se_max * (p.r_se - (a - pee_rel) * omr);
             let c1 = -c2 * w - d0 - f_see + f_pee - f_max * a;
             let c0 = d0 * w + l_opt * b * (f_see - f_pee - f_max * qf);
             (c2, c1, c0)
@@ -165,14 +244,18 @@ impl Mtu {
         let (mut a, mut b) = (a_rel, b_rel);
         let mut v = root(c2, c1, c0, false);
         if v > 0.0 {
-            // eccentric branch: constants from the concentric ones (spec §1.4)
-            b = b_rel * (1.0 - p.f_e) / (p.s_e * (1.0 + a_rel / qf.max(1e-300)));
+            // eccentric branch: constants from the concentric ones (spec §1.4),
+            // B_rel,e = B_rel (1 − F_e) / (S_e (1 + A_rel / (q F_isom)))
+            let qfm = qf.max(1e-300);
+            b = b_rel * fast.ecc * qfm / (qfm + a_rel);
             a = -p.f_e * qf;
             let (c2, c1, c0) = coefficients(a, b);
             v = root(c2, c1, c0, true);
         }
-        let f_ce = f_max * ((qf + a) / (1.0 - v / (l_opt * b)) - a);
-        let f_sde = self.d_se_max * ((1.0 - p.r_se) * (f_ce + f_pee) / f_max + p.r_se) * (w - v);
+        // F_CE = F_max ((q F_isom + A) / (1 − v / (l_opt B)) − A)
+        let lb = l_opt * b;
+        let f_ce = f_max * ((qf + a) * lb / (lb - v) - a);
+        let f_sde = self.d_se_max * (omr * (f_ce + f_pee) * fast.inv_f_max + p.r_se) * (w - v);
         MtuForces {
             v_ce: v,
             f_isom,
