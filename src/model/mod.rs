@@ -232,12 +232,20 @@ impl Arm26 {
                     return false;
                 }
                 let gamma = x[state::GAMMA + i];
-                let path = self.path(i, &pose);
-                let v_mtu = path.dlength[0] * omega[0] + path.dlength[1] * omega[1];
-                let q = activation::activity(&mp.activation, gamma, l_ce / mp.mtu.l_ce_opt);
-                let f = self.mtu[i].evaluate(path.length, v_mtu, l_ce, q);
-                tau_mus[0] -= f.f_mtu * path.dlength[0];
-                tau_mus[1] -= f.f_mtu * path.dlength[1];
+                // only l_MTU and its derivative are needed here: no copy of a fixed path
+                let (length, dlength) = match &self.fixed_path[i] {
+                    Some(p) => (p.length, p.dlength),
+                    None => {
+                        let p = path::solve(&mp.path, &pose);
+                        (p.length, p.dlength)
+                    }
+                };
+                let v_mtu = dlength[0] * omega[0] + dlength[1] * omega[1];
+                let mtu = &self.mtu[i];
+                let q = activation::activity(&mp.activation, gamma, mtu.relative_length(l_ce));
+                let f = mtu.evaluate(length, v_mtu, l_ce, q);
+                tau_mus[0] -= f.f_mtu * dlength[0];
+                tau_mus[1] -= f.f_mtu * dlength[1];
                 dx[state::L_CE + i] = f.v_ce;
                 dx[state::GAMMA + i] =
                     activation::gamma_dot(&mp.activation, u.stimulation[i], gamma);
@@ -256,7 +264,9 @@ impl Arm26 {
         dx[state::THETA + 1] = omega[1];
         dx[state::OMEGA] = alpha[0];
         dx[state::OMEGA + 1] = alpha[1];
-        dx.iter().all(|v| v.is_finite())
+        // Σ v·0 is 0 exactly when every v is finite (∞·0 and NaN give NaN); one pass
+        // without a branch per entry
+        dx.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0
     }
 
     /// Every derived quantity at state `x` with inputs `u`.

@@ -178,6 +178,12 @@ impl Mtu {
         }
     }
 
+    /// Relative fibre length ℓ = l_CE / l_CE,opt (by the stored reciprocal) [–].
+    #[inline]
+    pub fn relative_length(&self, l_ce: f64) -> f64 {
+        l_ce * self.fast.inv_l_opt
+    }
+
     /// Isometric force–length relation F_isom(l_CE) (spec §1.1) [–].
     #[inline]
     pub fn f_isom(&self, l_ce: f64) -> f64 {
