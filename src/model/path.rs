@@ -282,3 +282,48 @@ fn newton(a: Vec2, c: [Vec2; 2], d: [Vec2; 2], b: Vec2, mut s: [f64; 2]) -> [f64
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{newton, shortest, total_length, Vec2};
+
+    /// A deterministic pseudo-random number in [-1, 1).
+    fn next(seed: &mut u64) -> f64 {
+        *seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// The alternating one-slot minimisation reaches the optimum of the projected Newton
+    /// iteration on random two-slot problems, whichever slot parameters end at a bound.
+    #[test]
+    fn sweeps_reach_the_newton_optimum() {
+        let mut seed = 7u64;
+        let mut cases = [0usize; 4];
+        for _ in 0..20_000 {
+            let mut p = |x0: f64, w: f64, h: f64| -> Vec2 {
+                [x0 + w * next(&mut seed), h * next(&mut seed)]
+            };
+            // slots well apart (|x| ranges disjoint), so no segment of the optimal path
+            // shrinks to zero length, where the length function has a kink
+            let (a, b) = (p(0.0, 2.0, 2.0), p(0.0, 2.0, 2.0));
+            let c = [p(-1.0, 0.3, 1.0), p(0.5, 0.3, 1.0)];
+            let d = [p(0.0, 0.3, 1.0), p(0.0, 0.3, 1.0)];
+            let s = shortest(a, c, d, b);
+            let reference = newton(a, c, d, b, [0.5, 0.5]);
+            let (l, l_ref) = (
+                total_length(a, c, d, b, s),
+                total_length(a, c, d, b, reference),
+            );
+            assert!(
+                l <= l_ref * (1.0 + 1e-14),
+                "{a:?} {c:?} {d:?} {b:?}: {s:?} gives {l}, Newton {reference:?} {l_ref}"
+            );
+            let interior = |x: f64| x > 0.0 && x < 1.0;
+            cases[usize::from(interior(s[0])) + 2 * usize::from(interior(s[1]))] += 1;
+        }
+        // every active set occurs
+        assert!(cases.iter().all(|&n| n > 100), "{cases:?}");
+    }
+}
