@@ -14,6 +14,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
 pub mod fmi2;
+pub mod master;
 pub mod model;
 pub mod reference;
 pub mod simulation;

@@ -329,7 +329,7 @@ const JOINT_OUTPUTS: [JointOut; 7] = [
         "constraint_force",
         "magnitude of the joint constraint force",
         "N",
-        |e, j| e.constraint_force[j][0].hypot(e.constraint_force[j][1]),
+        |e, j| crate::model::skeleton::norm(e.constraint_force[j]),
     ),
 ];
 
@@ -863,7 +863,7 @@ pub fn read_output(var: &Variable, ev: &Evaluation) -> Option<f64> {
             match c {
                 0 => v[0],
                 1 => v[1],
-                _ => v[0].hypot(v[1]),
+                _ => crate::model::skeleton::norm(v),
             }
         }
         _ => return None,

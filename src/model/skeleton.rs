@@ -49,7 +49,8 @@ pub(crate) fn dot(a: Vec2, b: Vec2) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
 #[inline]
-pub(crate) fn norm(a: Vec2) -> f64 {
+/// Euclidean length (sqrt, not hypot: keeps the binary at glibc 2.34).
+pub fn norm(a: Vec2) -> f64 {
     (a[0] * a[0] + a[1] * a[1]).sqrt()
 }
 /// Rotation of `a` by +90° in the (x, z) plane: the derivative of Rot(θ)·v with respect to θ.

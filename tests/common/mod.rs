@@ -74,3 +74,40 @@ pub fn assert_close(what: &str, got: f64, want: f64, tol: f64, scale: f64) {
         (got - want).abs()
     );
 }
+
+/// The real `Arm26.fmu`, packaged once per test binary by the packaging command from the
+/// library built for this test run.
+pub fn fmu_path() -> PathBuf {
+    static FMU: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    FMU.get_or_init(|| {
+        let dir =
+            PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fmu-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("tmp dir");
+        let out = dir.join("Arm26.fmu");
+        let status = std::process::Command::new(env!("CARGO_BIN_EXE_arm26-fmu"))
+            .arg("--out")
+            .arg(&out)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("run arm26-fmu");
+        assert!(status.success(), "packaging failed");
+        out
+    })
+    .clone()
+}
+
+/// The FMU loaded through the project's importer.
+pub fn load_fmu() -> std::sync::Arc<arm26::master::Fmu> {
+    arm26::master::Fmu::load(fmu_path()).unwrap_or_else(|e| panic!("load Arm26.fmu: {e}"))
+}
+
+/// An instance in step mode with the default parameters.
+pub fn ready(fmu: &std::sync::Arc<arm26::master::Fmu>, name: &str) -> arm26::master::Instance {
+    let mut i = fmu
+        .instantiate(name, false, false)
+        .unwrap_or_else(|e| panic!("{e}"));
+    i.setup_experiment(None, 0.0, None).expect("setup");
+    i.enter_initialization_mode().expect("enter");
+    i.exit_initialization_mode().expect("exit");
+    i
+}

@@ -1,0 +1,743 @@
+//! A thin FMI 2.0 Co-Simulation importer on libloading: unpack an `.fmu` into its own
+//! temporary directory (refusing entries that would land outside it), read the model
+//! description leniently, resolve all FMI 2.0 CS symbols, and drive instances with typed
+//! errors. It loads any valid FMI 2.0 CS FMU for linux64, not only Arm26.
+//!
+//! Instances are `Send` (FMI allows an instance to be used from any one thread at a time),
+//! so calibrations can run one instance per worker thread.
+
+use super::description::{self, Description, VarType};
+use super::log::{arm26_master_logger, LogEnv, LogMessage};
+use crate::fmi2::ffi::*;
+use std::ffi::{c_char, c_void, CString};
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// What can go wrong when importing or running an FMU.
+#[derive(Debug)]
+pub enum ImportError {
+    /// Reading a file failed.
+    Io(PathBuf, std::io::Error),
+    /// The archive is not a readable zip.
+    Zip(PathBuf, String),
+    /// An archive entry would land outside the unpack directory (absolute, `..`, link).
+    UnsafeEntry(String),
+    /// `modelDescription.xml` is missing or unreadable.
+    Description(String),
+    /// The FMU is not an FMI 2.0 Co-Simulation FMU.
+    NotCoSimulation(String),
+    /// The binary could not be loaded.
+    Library(PathBuf, String),
+    /// A required FMI function is missing from the binary.
+    MissingSymbol(&'static str),
+    /// No variable of that name.
+    UnknownVariable(String),
+    /// The variable has another type.
+    WrongType(String, &'static str),
+    /// fmi2Instantiate returned NULL.
+    Instantiate(Vec<LogMessage>),
+    /// A call returned Discard, Error, Fatal (or an unknown status).
+    Call {
+        /// The FMI function.
+        call: &'static str,
+        /// What it returned.
+        status: i32,
+        /// The FMU's messages during the call.
+        log: Vec<LogMessage>,
+    },
+}
+
+impl fmt::Display for ImportError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Io(p, e) => write!(f, "{}: {e}", p.display()),
+            Self::Zip(p, e) => write!(f, "{}: not a valid FMU archive: {e}", p.display()),
+            Self::UnsafeEntry(n) => write!(
+                f,
+                "archive entry {n:?} would be unpacked outside the FMU directory; refused"
+            ),
+            Self::Description(e) => write!(f, "modelDescription.xml: {e}"),
+            Self::NotCoSimulation(e) => write!(f, "not an FMI 2.0 Co-Simulation FMU: {e}"),
+            Self::Library(p, e) => write!(f, "cannot load {}: {e}", p.display()),
+            Self::MissingSymbol(s) => write!(f, "the FMU binary does not export {s}"),
+            Self::UnknownVariable(n) => write!(f, "the FMU has no variable named {n:?}"),
+            Self::WrongType(n, t) => write!(f, "variable {n:?} is not of type {t}"),
+            Self::Instantiate(log) => write!(f, "fmi2Instantiate failed{}", last(log)),
+            Self::Call { call, status, log } => {
+                write!(f, "{call} returned {}{}", status_name(*status), last(log))
+            }
+        }
+    }
+}
+
+impl std::error::Error for ImportError {}
+
+fn last(log: &[LogMessage]) -> String {
+    log.iter()
+        .rev()
+        .find(|m| m.status >= FMI2_WARNING)
+        .or(log.last())
+        .map(|m| format!(": {}", m.text))
+        .unwrap_or_default()
+}
+
+/// Name of an fmi2Status value.
+pub fn status_name(s: i32) -> String {
+    match s {
+        FMI2_OK => "fmi2OK".into(),
+        FMI2_WARNING => "fmi2Warning".into(),
+        FMI2_DISCARD => "fmi2Discard".into(),
+        FMI2_ERROR => "fmi2Error".into(),
+        FMI2_FATAL => "fmi2Fatal".into(),
+        5 => "fmi2Pending".into(),
+        other => format!("unknown status {other}"),
+    }
+}
+
+/// A successful call: OK, or Warning (with the messages).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Success {
+    /// fmi2OK.
+    Ok,
+    /// fmi2Warning, with the FMU's messages.
+    Warning(Vec<LogMessage>),
+}
+
+macro_rules! api {
+    ($($field:ident : $sym:literal => $ty:ty),* $(,)?) => {
+        /// The FMI 2.0 Co-Simulation functions of a loaded binary.
+        #[allow(missing_docs)]
+        struct Api { $($field: $ty),* }
+        impl Api {
+            fn load(lib: &libloading::Library) -> Result<Self, ImportError> {
+                // SAFETY: each symbol is looked up with the signature the FMI 2.0 standard
+                // gives it; the pointers stay valid while `lib` is loaded (Fmu keeps it)
+                unsafe {
+                    Ok(Self { $($field: *lib.get::<$ty>(concat!($sym, "\0").as_bytes()).map_err(|_| ImportError::MissingSymbol($sym))?),* })
+                }
+            }
+        }
+    };
+}
+
+type Vr = fmi2ValueReference;
+api! {
+    get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> *const c_char,
+    get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> *const c_char,
+    set_debug_logging: "fmi2SetDebugLogging" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
+    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
+    free_instance: "fmi2FreeInstance" => unsafe extern "C" fn(fmi2Component),
+    setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
+    enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    exit_initialization_mode: "fmi2ExitInitializationMode" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    terminate: "fmi2Terminate" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    reset: "fmi2Reset" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    get_real: "fmi2GetReal" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Real) -> fmi2Status,
+    get_integer: "fmi2GetInteger" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Integer) -> fmi2Status,
+    get_boolean: "fmi2GetBoolean" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Boolean) -> fmi2Status,
+    get_string: "fmi2GetString" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2String) -> fmi2Status,
+    set_real: "fmi2SetReal" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Real) -> fmi2Status,
+    set_integer: "fmi2SetInteger" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer) -> fmi2Status,
+    set_boolean: "fmi2SetBoolean" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Boolean) -> fmi2Status,
+    set_string: "fmi2SetString" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2String) -> fmi2Status,
+    get_fmu_state: "fmi2GetFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
+    set_fmu_state: "fmi2SetFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
+    free_fmu_state: "fmi2FreeFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
+    serialize_fmu_state: "fmi2SerializeFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const Vr, usize, *const fmi2Real, *mut fmi2Real) -> fmi2Status,
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer, *const fmi2Real) -> fmi2Status,
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer, *mut fmi2Real) -> fmi2Status,
+    do_step: "fmi2DoStep" => unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
+    cancel_step: "fmi2CancelStep" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    get_status: "fmi2GetStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
+    get_real_status: "fmi2GetRealStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status,
+    get_integer_status: "fmi2GetIntegerStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status,
+    get_boolean_status: "fmi2GetBooleanStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status,
+    get_string_status: "fmi2GetStringStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
+}
+
+/// A loaded FMU: its unpacked directory, description and binary.
+pub struct Fmu {
+    api: Api,
+    // dropped after `api`, before `dir`
+    _lib: libloading::Library,
+    /// The parsed description.
+    pub description: Description,
+    dir: tempfile::TempDir,
+}
+
+impl fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Fmu")
+            .field("model", &self.description.model_name)
+            .field("dir", &self.dir.path())
+            .finish()
+    }
+}
+
+/// Unpacks `archive` into `dir`, refusing entries outside it and links.
+fn unpack(archive: &Path, dir: &Path) -> Result<(), ImportError> {
+    let file = std::fs::File::open(archive).map_err(|e| ImportError::Io(archive.into(), e))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| ImportError::Zip(archive.into(), e.to_string()))?;
+    for i in 0..zip.len() {
+        let mut entry = zip
+            .by_index(i)
+            .map_err(|e| ImportError::Zip(archive.into(), e.to_string()))?;
+        let name = entry.name().to_owned();
+        let Some(rel) = entry.enclosed_name() else {
+            return Err(ImportError::UnsafeEntry(name));
+        };
+        if entry.is_symlink() {
+            return Err(ImportError::UnsafeEntry(name));
+        }
+        let target = dir.join(rel);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&target).map_err(|e| ImportError::Io(target.clone(), e))?;
+            continue;
+        }
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| ImportError::Io(parent.into(), e))?;
+        }
+        let mut out =
+            std::fs::File::create(&target).map_err(|e| ImportError::Io(target.clone(), e))?;
+        std::io::copy(&mut entry, &mut out).map_err(|e| ImportError::Io(target.clone(), e))?;
+    }
+    Ok(())
+}
+
+impl Fmu {
+    /// Loads an `.fmu` archive: unpacks it into a fresh temporary directory (so a changed
+    /// binary is never confused with one already loaded), reads the description, loads
+    /// `binaries/linux64/<modelIdentifier>.so` and resolves every FMI 2.0 CS function.
+    pub fn load(path: impl AsRef<Path>) -> Result<Arc<Self>, ImportError> {
+        let path = path.as_ref();
+        let dir = tempfile::Builder::new()
+            .prefix("arm26-fmu-")
+            .tempdir()
+            .map_err(|e| ImportError::Io(std::env::temp_dir(), e))?;
+        unpack(path, dir.path())?;
+        let md_path = dir.path().join("modelDescription.xml");
+        let xml =
+            std::fs::read_to_string(&md_path).map_err(|e| ImportError::Io(md_path.clone(), e))?;
+        let description =
+            description::parse(&xml).map_err(|e| ImportError::Description(e.to_string()))?;
+        if description.fmi_version != "2.0" {
+            return Err(ImportError::NotCoSimulation(format!(
+                "fmiVersion = {:?}",
+                description.fmi_version
+            )));
+        }
+        let Some(cs) = &description.co_simulation else {
+            return Err(ImportError::NotCoSimulation(
+                "no <CoSimulation> element".into(),
+            ));
+        };
+        let so = dir
+            .path()
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{}.so", cs.model_identifier));
+        // SAFETY: loading a shared object runs its initialisers; an FMU binary is trusted
+        // code by the nature of co-simulation
+        let lib = unsafe { libloading::Library::new(&so) }
+            .map_err(|e| ImportError::Library(so.clone(), e.to_string()))?;
+        let api = Api::load(&lib)?;
+        Ok(Arc::new(Self {
+            api,
+            _lib: lib,
+            description,
+            dir,
+        }))
+    }
+
+    /// The directory the FMU was unpacked into.
+    pub fn dir(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// `fmi2GetVersion` of the binary.
+    pub fn version(&self) -> String {
+        // SAFETY: the function takes no arguments and returns a static string
+        let p = unsafe { (self.api.get_version)() };
+        unsafe { c_str(p) }.unwrap_or("").to_owned()
+    }
+
+    /// `fmi2GetTypesPlatform` of the binary.
+    pub fn types_platform(&self) -> String {
+        // SAFETY: as for version
+        let p = unsafe { (self.api.get_types_platform)() };
+        unsafe { c_str(p) }.unwrap_or("").to_owned()
+    }
+
+    /// The value reference of a variable of the given type by name.
+    pub fn vr(&self, name: &str, ty: VarType) -> Result<u32, ImportError> {
+        let v = self
+            .description
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .ok_or_else(|| ImportError::UnknownVariable(name.into()))?;
+        if v.var_type() != Some(ty) {
+            return Err(ImportError::WrongType(
+                name.into(),
+                match ty {
+                    VarType::Real => "Real",
+                    VarType::Integer => "Integer",
+                    VarType::Boolean => "Boolean",
+                    VarType::String => "String",
+                },
+            ));
+        }
+        Ok(v.value_reference)
+    }
+
+    /// The value reference of a Real variable by name.
+    pub fn real(&self, name: &str) -> Result<u32, ImportError> {
+        self.vr(name, VarType::Real)
+    }
+
+    /// Creates a Co-Simulation instance (`echo` prints the FMU's messages to stderr too).
+    pub fn instantiate(
+        self: &Arc<Self>,
+        name: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance, ImportError> {
+        let guid = self.description.guid.clone();
+        self.instantiate_with(&Instantiate {
+            name: Some(name),
+            fmu_type: FMI2_COSIMULATION,
+            guid: Some(&guid),
+            callbacks: true,
+            logger: true,
+            logging_on,
+            echo,
+        })
+    }
+
+    /// fmi2Instantiate with every argument chosen, including wrong ones (conformance tests).
+    pub fn instantiate_with(
+        self: &Arc<Self>,
+        a: &Instantiate<'_>,
+    ) -> Result<Instance, ImportError> {
+        let log = LogEnv::new(a.echo);
+        // SAFETY: the logger is the variadic C function of logger.c, with the FMI signature
+        let logger: fmi2CallbackLogger = a.logger.then(|| unsafe {
+            std::mem::transmute::<
+                unsafe extern "C" fn(
+                    *mut c_void,
+                    *const c_char,
+                    i32,
+                    *const c_char,
+                    *const c_char,
+                    ...
+                ),
+                unsafe extern "C" fn(
+                    fmi2ComponentEnvironment,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    ...
+                ),
+            >(arm26_master_logger)
+        });
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger,
+            allocateMemory: Some(calloc_cb),
+            freeMemory: Some(free_cb),
+            stepFinished: None,
+            componentEnvironment: (&*log as *const LogEnv) as *mut c_void,
+        });
+        let name_c = a.name.map(|n| CString::new(n).unwrap_or_default());
+        let guid = a.guid.map(|g| CString::new(g).unwrap_or_default());
+        let resources = self.dir.path().join("resources");
+        let uri = CString::new(format!("file://{}", resources.display())).unwrap_or_default();
+        let cb_ptr: *const fmi2CallbackFunctions = if a.callbacks {
+            &*callbacks
+        } else {
+            std::ptr::null()
+        };
+        // SAFETY: all strings are valid and zero-terminated (or NULL on purpose); callbacks
+        // and log live as long as the returned Instance, which frees the component first
+        let comp = unsafe {
+            (self.api.instantiate)(
+                name_c.as_ref().map_or(std::ptr::null(), |c| c.as_ptr()),
+                a.fmu_type,
+                guid.as_ref().map_or(std::ptr::null(), |c| c.as_ptr()),
+                uri.as_ptr(),
+                cb_ptr,
+                FMI2_FALSE,
+                fmi2Boolean::from(a.logging_on),
+            )
+        };
+        if comp.is_null() {
+            return Err(ImportError::Instantiate(log.take()));
+        }
+        Ok(Instance {
+            fmu: Arc::clone(self),
+            comp,
+            log,
+            _callbacks: callbacks,
+        })
+    }
+}
+
+/// The arguments of fmi2Instantiate.
+#[derive(Debug, Clone)]
+pub struct Instantiate<'a> {
+    /// Instance name (None: NULL).
+    pub name: Option<&'a str>,
+    /// fmuType (1 = Co-Simulation).
+    pub fmu_type: i32,
+    /// GUID (None: NULL).
+    pub guid: Option<&'a str>,
+    /// Pass the callback struct (false: NULL).
+    pub callbacks: bool,
+    /// Pass a logger in it (false: NULL logger).
+    pub logger: bool,
+    /// loggingOn.
+    pub logging_on: bool,
+    /// Echo messages to stderr.
+    pub echo: bool,
+}
+
+unsafe extern "C" fn calloc_cb(n: usize, size: usize) -> *mut c_void {
+    unsafe extern "C" {
+        fn calloc(n: usize, size: usize) -> *mut c_void;
+    }
+    unsafe { calloc(n, size) }
+}
+
+unsafe extern "C" fn free_cb(p: *mut c_void) {
+    unsafe extern "C" {
+        fn free(p: *mut c_void);
+    }
+    unsafe { free(p) }
+}
+
+/// A saved FMU state, owned by its instance's FMU (freed with [`Instance::free_state`]).
+#[derive(Debug)]
+pub struct FmuState(fmi2FMUstate);
+
+/// A Co-Simulation instance.
+pub struct Instance {
+    fmu: Arc<Fmu>,
+    comp: fmi2Component,
+    log: Box<LogEnv>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+// SAFETY: FMI 2.0 lets an instance be called from any thread as long as calls do not
+// overlap; `&mut self` on every call guarantees that.
+unsafe impl Send for Instance {}
+
+impl fmt::Debug for Instance {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Instance").field("fmu", &self.fmu).finish()
+    }
+}
+
+impl Instance {
+    fn check(&self, call: &'static str, status: fmi2Status) -> Result<Success, ImportError> {
+        match status {
+            FMI2_OK => {
+                self.log.take();
+                Ok(Success::Ok)
+            }
+            FMI2_WARNING => Ok(Success::Warning(self.log.take())),
+            s => Err(ImportError::Call {
+                call,
+                status: s,
+                log: self.log.take(),
+            }),
+        }
+    }
+
+    /// The FMU this instance belongs to.
+    pub fn fmu(&self) -> &Arc<Fmu> {
+        &self.fmu
+    }
+
+    /// The messages received since the last call that returned.
+    pub fn take_log(&self) -> Vec<LogMessage> {
+        self.log.take()
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[&str],
+    ) -> Result<Success, ImportError> {
+        let c: Vec<CString> = categories
+            .iter()
+            .map(|s| CString::new(*s).unwrap_or_default())
+            .collect();
+        let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
+        let s = unsafe {
+            (self.fmu.api.set_debug_logging)(self.comp, fmi2Boolean::from(on), p.len(), p.as_ptr())
+        };
+        self.check("fmi2SetDebugLogging", s)
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<Success, ImportError> {
+        let s = unsafe {
+            (self.fmu.api.setup_experiment)(
+                self.comp,
+                fmi2Boolean::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                fmi2Boolean::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.enter_initialization_mode)(self.comp) };
+        self.check("fmi2EnterInitializationMode", s)
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization_mode(&mut self) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.exit_initialization_mode)(self.comp) };
+        self.check("fmi2ExitInitializationMode", s)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.terminate)(self.comp) };
+        self.check("fmi2Terminate", s)
+    }
+
+    /// fmi2Reset.
+    pub fn reset(&mut self) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.reset)(self.comp) };
+        self.check("fmi2Reset", s)
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<Success, ImportError> {
+        let n = vr.len().min(out.len());
+        let s = unsafe { (self.fmu.api.get_real)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
+        self.check("fmi2GetReal", s)
+    }
+
+    /// fmi2SetReal.
+    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<Success, ImportError> {
+        let n = vr.len().min(values.len());
+        let s = unsafe { (self.fmu.api.set_real)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
+        self.check("fmi2SetReal", s)
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<Success, ImportError> {
+        let mut raw = vec![0; vr.len().min(out.len())];
+        let s = unsafe {
+            (self.fmu.api.get_boolean)(self.comp, vr.as_ptr(), raw.len(), raw.as_mut_ptr())
+        };
+        let r = self.check("fmi2GetBoolean", s)?;
+        for (o, v) in out.iter_mut().zip(raw) {
+            *o = v != 0;
+        }
+        Ok(r)
+    }
+
+    /// fmi2SetBoolean.
+    pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<Success, ImportError> {
+        let raw: Vec<fmi2Boolean> = values.iter().map(|&b| fmi2Boolean::from(b)).collect();
+        let n = vr.len().min(raw.len());
+        let s = unsafe { (self.fmu.api.set_boolean)(self.comp, vr.as_ptr(), n, raw.as_ptr()) };
+        self.check("fmi2SetBoolean", s)
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<Success, ImportError> {
+        let n = vr.len().min(out.len());
+        let s = unsafe { (self.fmu.api.get_integer)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
+        self.check("fmi2GetInteger", s)
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<Success, ImportError> {
+        let n = vr.len().min(values.len());
+        let s = unsafe { (self.fmu.api.set_integer)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
+        self.check("fmi2SetInteger", s)
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.do_step)(self.comp, t, h, FMI2_TRUE) };
+        self.check("fmi2DoStep", s)
+    }
+
+    /// fmi2GetFMUstate into a new state.
+    pub fn get_state(&mut self) -> Result<FmuState, ImportError> {
+        let mut p: fmi2FMUstate = std::ptr::null_mut();
+        let s = unsafe { (self.fmu.api.get_fmu_state)(self.comp, &mut p) };
+        self.check("fmi2GetFMUstate", s)?;
+        Ok(FmuState(p))
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_state(&mut self, state: &FmuState) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.set_fmu_state)(self.comp, state.0) };
+        self.check("fmi2SetFMUstate", s)
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_state(&mut self, mut state: FmuState) -> Result<Success, ImportError> {
+        let s = unsafe { (self.fmu.api.free_fmu_state)(self.comp, &mut state.0) };
+        self.check("fmi2FreeFMUstate", s)
+    }
+
+    /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
+    pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, ImportError> {
+        let mut size = 0usize;
+        let s = unsafe { (self.fmu.api.serialized_fmu_state_size)(self.comp, state.0, &mut size) };
+        self.check("fmi2SerializedFMUstateSize", s)?;
+        let mut buf = vec![0u8; size];
+        let s = unsafe {
+            (self.fmu.api.serialize_fmu_state)(
+                self.comp,
+                state.0,
+                buf.as_mut_ptr() as *mut fmi2Byte,
+                size,
+            )
+        };
+        self.check("fmi2SerializeFMUstate", s)?;
+        Ok(buf)
+    }
+
+    /// fmi2DeSerializeFMUstate into a new state.
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, ImportError> {
+        let mut p: fmi2FMUstate = std::ptr::null_mut();
+        let s = unsafe {
+            (self.fmu.api.deserialize_fmu_state)(
+                self.comp,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut p,
+            )
+        };
+        self.check("fmi2DeSerializeFMUstate", s)?;
+        Ok(FmuState(p))
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&mut self) -> Result<f64, ImportError> {
+        let mut t = f64::NAN;
+        let s = unsafe { (self.fmu.api.get_real_status)(self.comp, 2, &mut t) };
+        self.check("fmi2GetRealStatus", s)?;
+        Ok(t)
+    }
+
+    /// Raw access for ABI tests: the component pointer and the resolved functions are
+    /// deliberately not exposed; misuse goes through [`Instance::raw_call`].
+    pub fn raw_call(&mut self, call: RawCall) -> i32 {
+        let a = &self.fmu.api;
+        let c = self.comp;
+        let vr = [0u32];
+        let mut r = [0.0f64];
+        let mut i = [0i32];
+        let mut sp: fmi2String = std::ptr::null();
+        let mut st: fmi2Status = 0;
+        unsafe {
+            match call {
+                RawCall::GetRealNull(n) => {
+                    (a.get_real)(c, std::ptr::null(), n, std::ptr::null_mut())
+                }
+                RawCall::SetRealNull(n) => (a.set_real)(c, std::ptr::null(), n, std::ptr::null()),
+                RawCall::GetString => (a.get_string)(c, vr.as_ptr(), 1, &mut sp),
+                RawCall::SetString => (a.set_string)(c, vr.as_ptr(), 1, &sp),
+                RawCall::DirectionalDerivative => (a.get_directional_derivative)(
+                    c,
+                    vr.as_ptr(),
+                    1,
+                    vr.as_ptr(),
+                    1,
+                    r.as_ptr(),
+                    r.as_mut_ptr(),
+                ),
+                RawCall::SetInputDerivatives => {
+                    (a.set_real_input_derivatives)(c, vr.as_ptr(), 1, i.as_ptr(), r.as_ptr())
+                }
+                RawCall::GetOutputDerivatives => {
+                    (a.get_real_output_derivatives)(c, vr.as_ptr(), 1, i.as_ptr(), r.as_mut_ptr())
+                }
+                RawCall::CancelStep => (a.cancel_step)(c),
+                RawCall::GetStatus => (a.get_status)(c, 0, &mut st),
+                RawCall::GetIntegerStatus => (a.get_integer_status)(c, 0, i.as_mut_ptr()),
+                RawCall::GetBooleanStatus => (a.get_boolean_status)(c, 3, i.as_mut_ptr()),
+                RawCall::GetStringStatus => (a.get_string_status)(c, 1, &mut sp),
+                RawCall::DoStep(t, h) => (a.do_step)(c, t, h, FMI2_TRUE),
+                RawCall::SetFmuStateNull => (a.set_fmu_state)(c, std::ptr::null_mut()),
+                RawCall::GetFmuStateNull => (a.get_fmu_state)(c, std::ptr::null_mut()),
+                RawCall::NullInstance => (a.do_step)(std::ptr::null_mut(), 0.0, 0.1, FMI2_TRUE),
+                RawCall::DebugLoggingNullCategories(n) => {
+                    (a.set_debug_logging)(c, FMI2_TRUE, n, std::ptr::null())
+                }
+            }
+        }
+    }
+}
+
+/// Deliberate misuse for the ABI tests.
+#[derive(Debug, Clone, Copy)]
+pub enum RawCall {
+    /// fmi2GetReal with NULL arrays and this nvr.
+    GetRealNull(usize),
+    /// fmi2SetReal with NULL arrays and this nvr.
+    SetRealNull(usize),
+    /// fmi2GetString of vr 0.
+    GetString,
+    /// fmi2SetString of vr 0.
+    SetString,
+    /// fmi2GetDirectionalDerivative.
+    DirectionalDerivative,
+    /// fmi2SetRealInputDerivatives.
+    SetInputDerivatives,
+    /// fmi2GetRealOutputDerivatives.
+    GetOutputDerivatives,
+    /// fmi2CancelStep.
+    CancelStep,
+    /// fmi2GetStatus.
+    GetStatus,
+    /// fmi2GetIntegerStatus.
+    GetIntegerStatus,
+    /// fmi2GetBooleanStatus(fmi2Terminated).
+    GetBooleanStatus,
+    /// fmi2GetStringStatus.
+    GetStringStatus,
+    /// fmi2DoStep with these arguments.
+    DoStep(f64, f64),
+    /// fmi2SetFMUstate(NULL).
+    SetFmuStateNull,
+    /// fmi2GetFMUstate with a NULL out pointer.
+    GetFmuStateNull,
+    /// fmi2DoStep on a NULL instance.
+    NullInstance,
+    /// fmi2SetDebugLogging with NULL categories and this count.
+    DebugLoggingNullCategories(usize),
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: comp came from fmi2Instantiate of this FMU and is freed exactly once
+        unsafe { (self.fmu.api.free_instance)(self.comp) };
+    }
+}

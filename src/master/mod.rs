@@ -1,0 +1,10 @@
+//! The master side: an FMI 2.0 Co-Simulation importer. It talks to the plant only through
+//! an `.fmu`, like any other importer. Loading and calling a foreign binary is `unsafe` by
+//! nature; that code lives in `importer.rs` and `log.rs`, each block with its reason.
+#![allow(unsafe_code)]
+
+pub mod description;
+pub mod importer;
+pub mod log;
+
+pub use importer::{Fmu, ImportError, Instance, Instantiate, Success};

@@ -1,0 +1,252 @@
+//! The packaged FMU: committed modelDescription.xml equals the variable table's, the XML is
+//! consistent, the archive has the required entries, and the binary exports exactly the 34
+//! FMI 2.0 CS functions and depends on system libraries only.
+
+mod common;
+use arm26::fmi2::model_description::parse;
+use arm26::fmi2::variables::{table, Causality};
+use std::io::Read;
+
+#[test]
+fn committed_model_description_matches_the_variable_table() {
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/fmu/modelDescription.xml"
+    ))
+    .expect("fmu/modelDescription.xml");
+    let generated = arm26::fmi2::model_description_xml();
+    assert!(
+        committed == generated,
+        "fmu/modelDescription.xml drifted from the variable table; regenerate with\n  cargo run --release --bin arm26-fmu -- --write-description fmu/modelDescription.xml"
+    );
+}
+
+#[test]
+fn model_structure_lists_every_output_with_its_index() {
+    let md = parse(&arm26::fmi2::model_description_xml()).expect("parse");
+    assert_eq!(md.guid, arm26::fmi2::guid());
+    assert_eq!(md.co_simulation.model_identifier, "Arm26");
+    let vars = &md.model_variables.variables;
+    assert_eq!(vars.len(), table().len());
+    let outputs: Vec<usize> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == "output")
+        .map(|(k, _)| k + 1)
+        .collect();
+    let listed: Vec<usize> = md
+        .model_structure
+        .outputs
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    assert_eq!(
+        listed, outputs,
+        "Outputs must list every output, 1-based, in order"
+    );
+    let initial: Vec<usize> = md
+        .model_structure
+        .initial_unknowns
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    assert_eq!(initial, outputs, "InitialUnknowns: every calculated output");
+    // direct feedthrough only from inputs
+    for u in &md.model_structure.outputs.unknowns {
+        for d in u.dependencies.as_deref().unwrap_or("").split_whitespace() {
+            let k: usize = d.parse().expect("index");
+            assert_eq!(
+                vars[k - 1].causality,
+                "input",
+                "{} depends on non-input {}",
+                vars[u.index - 1].name,
+                vars[k - 1].name
+            );
+        }
+    }
+    let acc = vars
+        .iter()
+        .position(|v| v.name == "elbow.acceleration")
+        .expect("acc")
+        + 1;
+    let acc_deps = md
+        .model_structure
+        .outputs
+        .unknowns
+        .iter()
+        .find(|u| u.index == acc)
+        .and_then(|u| u.dependencies.clone())
+        .unwrap_or_default();
+    assert_eq!(
+        acc_deps.split_whitespace().count(),
+        6,
+        "acceleration depends on the six joint inputs"
+    );
+    // every table variable appears with its vr and causality
+    for (v, x) in table().iter().zip(vars) {
+        assert_eq!(
+            (v.vr, v.name.as_str()),
+            (x.value_reference, x.name.as_str())
+        );
+        let c = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Independent => "independent",
+        };
+        assert_eq!(c, x.causality, "{}", v.name);
+    }
+}
+
+#[test]
+fn the_archive_holds_description_binary_and_documentation() {
+    let file = std::fs::File::open(common::fmu_path()).expect("fmu");
+    let mut zip = zip::ZipArchive::new(file).expect("zip");
+    let mut names: Vec<String> = zip.file_names().map(str::to_owned).collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "binaries/linux64/Arm26.so",
+            "documentation/index.html",
+            "modelDescription.xml"
+        ]
+    );
+    let mut xml = String::new();
+    zip.by_name("modelDescription.xml")
+        .expect("entry")
+        .read_to_string(&mut xml)
+        .expect("read");
+    assert_eq!(xml, arm26::fmi2::model_description_xml());
+    let mut html = String::new();
+    zip.by_name("documentation/index.html")
+        .expect("doc")
+        .read_to_string(&mut html)
+        .expect("read");
+    for must in [
+        "flexion positive",
+        "elbow.external_torque",
+        "Elbow_flexor.F_MTU",
+        "glibc",
+    ] {
+        assert!(html.contains(must), "documentation lacks {must:?}");
+    }
+}
+
+fn unpacked_binary() -> std::path::PathBuf {
+    let fmu = common::load_fmu();
+    let so = fmu.dir().join("binaries/linux64/Arm26.so");
+    // keep a copy: the unpack directory goes with `fmu`
+    let copy = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("Arm26-{}.so", std::process::id()));
+    std::fs::copy(&so, &copy).expect("copy");
+    copy
+}
+
+#[test]
+fn binary_exports_exactly_the_34_fmi2_functions() {
+    let so = unpacked_binary();
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&so)
+        .output()
+        .expect("nm (binutils)");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut syms: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains(" T "))
+        .filter_map(|l| l.split_whitespace().last())
+        .collect();
+    syms.sort_unstable();
+    let mut expected = vec![
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2SetDebugLogging",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2GetInteger",
+        "fmi2GetBoolean",
+        "fmi2GetString",
+        "fmi2SetReal",
+        "fmi2SetInteger",
+        "fmi2SetBoolean",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetRealOutputDerivatives",
+        "fmi2DoStep",
+        "fmi2CancelStep",
+        "fmi2GetStatus",
+        "fmi2GetRealStatus",
+        "fmi2GetIntegerStatus",
+        "fmi2GetBooleanStatus",
+        "fmi2GetStringStatus",
+    ];
+    expected.sort_unstable();
+    assert_eq!(syms, expected, "exported text symbols");
+}
+
+#[test]
+fn binary_depends_on_system_libraries_only() {
+    let so = unpacked_binary();
+    let out = std::process::Command::new("ldd")
+        .arg(&so)
+        .output()
+        .expect("ldd");
+    let text = String::from_utf8_lossy(&out.stdout);
+    for line in text.lines() {
+        let lib = line.split_whitespace().next().unwrap_or("");
+        let ok = [
+            "linux-vdso",
+            "libc.so",
+            "libm.so",
+            "libgcc_s.so",
+            "ld-linux",
+            "/lib64/ld-linux",
+        ]
+        .iter()
+        .any(|s| lib.contains(s));
+        assert!(ok, "unexpected dependency: {line}");
+    }
+    let out = std::process::Command::new("objdump")
+        .arg("-T")
+        .arg(&so)
+        .output()
+        .expect("objdump");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut versions: Vec<(u32, u32)> = text
+        .split("GLIBC_")
+        .skip(1)
+        .filter_map(|s| {
+            let v: String = s
+                .chars()
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
+                .collect();
+            let mut it = v.split('.').map(|x| x.parse::<u32>().unwrap_or(0));
+            Some((it.next()?, it.next().unwrap_or(0)))
+        })
+        .collect();
+    versions.sort_unstable();
+    let max = versions.last().copied().unwrap_or((0, 0));
+    eprintln!("highest GLIBC symbol version: {}.{}", max.0, max.1);
+    assert!(
+        max <= (2, 34),
+        "needs glibc {}.{} (> 2.34, the README's promise)",
+        max.0,
+        max.1
+    );
+}
