@@ -326,27 +326,8 @@ impl Fmu {
         a: &Instantiate<'_>,
     ) -> Result<Instance, ImportError> {
         let log = LogEnv::new(a.echo);
-        // SAFETY: the logger is the variadic C function of logger.c, with the FMI signature
-        let logger: fmi2CallbackLogger = a.logger.then(|| unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    i32,
-                    *const c_char,
-                    *const c_char,
-                    ...
-                ),
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(arm26_master_logger)
-        });
+        // the variadic C logger of logger.c has exactly the FMI logger signature
+        let logger: fmi2CallbackLogger = a.logger.then_some(arm26_master_logger as _);
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger,
             allocateMemory: Some(calloc_cb),
