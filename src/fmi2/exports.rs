@@ -99,6 +99,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     if cb.logger.is_none() {
         return std::ptr::null_mut();
     }
+    silence_panic_messages();
     let name = unsafe { c_str(instanceName) };
     let logger = Logger::new(
         cb.logger,
@@ -153,6 +154,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
             std::ptr::null_mut()
         }
     }
+}
+
+/// Panics are caught at the boundary and reported through the host's logger; the default
+/// hook would also print them to stderr, which an FMU must not do. The hook belongs to this
+/// library's copy of std, so the host's own panic handling is untouched.
+fn silence_panic_messages() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| std::panic::set_hook(Box::new(|_| {})));
 }
 
 /// Frees an instance (NULL is ignored); the pointer is invalid afterwards.
