@@ -33,9 +33,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             "--fmpy-input" => fmpy_input = Some(value()?),
             "--dt" => {
                 let v = value()?;
-                dt = v.parse().map_err(|_| format!("--dt {v:?} is not a number"))?;
+                dt = v
+                    .parse()
+                    .map_err(|_| format!("--dt {v:?} is not a number"))?;
                 if !(dt > 0.0 && dt <= 0.1 && (1.0 / dt - (1.0 / dt).round()).abs() < 1e-9) {
-                    return Err(format!("--dt {v}: must divide 1 s into whole steps, at most 0.1 s").into());
+                    return Err(format!(
+                        "--dt {v}: must divide 1 s into whole steps, at most 0.1 s"
+                    )
+                    .into());
                 }
             }
             other => return Err(format!("unknown argument {other:?}").into()),
@@ -66,7 +71,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             sim.step_to(t)?;
         }
         let ev = sim.evaluate();
-        write!(csv, "{t},{:e},{:e},{:e}", ev.angle[1], ev.velocity[1], ev.muscle_torque[1])?;
+        write!(
+            csv,
+            "{t},{:e},{:e},{:e}",
+            ev.angle[1], ev.velocity[1], ev.muscle_torque[1]
+        )?;
         for m in &ev.muscles {
             write!(csv, ",{:e},{:e}", m.activation, m.forces.f_mtu)?;
         }

@@ -10,16 +10,30 @@ use std::process::Command;
 /// A directory with `libarm26.so` = the FMU's `binaries/linux64/Arm26.so`.
 fn lib_dir(tag: &str) -> PathBuf {
     let fmu = common::load_fmu();
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("c-{tag}-{}", std::process::id()));
+    let dir =
+        PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("c-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
-    std::fs::copy(fmu.dir().join("binaries/linux64/Arm26.so"), dir.join("libarm26.so")).expect("copy");
+    std::fs::copy(
+        fmu.dir().join("binaries/linux64/Arm26.so"),
+        dir.join("libarm26.so"),
+    )
+    .expect("copy");
     dir
 }
 
 fn build(src: &str, lib: &Path, exe: &Path) {
     let root = env!("CARGO_MANIFEST_DIR");
     let out = Command::new("cc")
-        .args(["-std=c11", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-g"])
+        .args([
+            "-std=c11",
+            "-Wall",
+            "-Wextra",
+            "-Wpedantic",
+            "-Werror",
+            "-fsanitize=address,undefined",
+            "-fno-omit-frame-pointer",
+            "-g",
+        ])
         .arg(format!("-I{root}/include"))
         .arg(format!("-I{root}/include/fmi2"))
         .arg(format!("{root}/{src}"))
@@ -30,7 +44,11 @@ fn build(src: &str, lib: &Path, exe: &Path) {
         .arg(exe)
         .output()
         .expect("cc");
-    assert!(out.status.success(), "compiling {src} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "compiling {src} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -38,8 +56,15 @@ fn exported_signatures_match_the_official_fmi2_types() {
     let lib = lib_dir("abi");
     let exe = lib.join("abi_types");
     build("tests/c/abi_types.c", &lib, &exe);
-    let out = Command::new(&exe).env("ASAN_OPTIONS", "detect_leaks=1").output().expect("run");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(&exe)
+        .env("ASAN_OPTIONS", "detect_leaks=1")
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(String::from_utf8_lossy(&out.stdout).starts_with("34 functions match"));
 }
 
@@ -49,24 +74,48 @@ fn the_c_example_runs_the_reference_flexion_under_the_sanitizers() {
     let exe = lib.join("reference_flexion");
     build("examples/c/reference_flexion.c", &lib, &exe);
     let csv = lib.join("flexion.csv");
-    let out = Command::new(&exe).arg(&csv).env("ASAN_OPTIONS", "detect_leaks=1:halt_on_error=1").env("UBSAN_OPTIONS", "halt_on_error=1").output().expect("run");
+    let out = Command::new(&exe)
+        .arg(&csv)
+        .env("ASAN_OPTIONS", "detect_leaks=1:halt_on_error=1")
+        .env("UBSAN_OPTIONS", "halt_on_error=1")
+        .output()
+        .expect("run");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "C example failed:\n{stderr}");
     assert!(!stderr.contains("Sanitizer"), "sanitizer report:\n{stderr}");
     let text = std::fs::read_to_string(&csv).expect("csv");
-    let rows: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect()).collect();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .map(|x| x.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
     assert_eq!(rows.len(), 1000);
     let last = &rows[999];
     // the same run natively: the angle agrees to the last bit (printed with 17 digits)
     let model = arm26::model::Arm26::new(arm26::model::ArmParams::default()).expect("model");
-    let init = arm26::simulation::InitialConditions { angles: arm26::reference::initial_angles(), velocities: [0.0; 2], stimulation: arm26::reference::PHASES[0] };
+    let init = arm26::simulation::InitialConditions {
+        angles: arm26::reference::initial_angles(),
+        velocities: [0.0; 2],
+        stimulation: arm26::reference::PHASES[0],
+    };
     let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
     for k in 0..1000 {
-        for (i, u) in arm26::reference::stimulation(k as f64 * 1e-3).iter().enumerate() {
+        for (i, u) in arm26::reference::stimulation(k as f64 * 1e-3)
+            .iter()
+            .enumerate()
+        {
             sim.set_stimulation(i, *u).expect("u");
         }
         sim.step_to((k as f64) * 1e-3 + 1e-3).expect("step");
     }
     assert_eq!(last[1], sim.elbow_angle(), "C run and native run differ");
-    assert!((last[1].to_degrees() - 89.2).abs() < 1.0, "elbow at {}°", last[1].to_degrees());
+    assert!(
+        (last[1].to_degrees() - 89.2).abs() < 1.0,
+        "elbow at {}°",
+        last[1].to_degrees()
+    );
 }

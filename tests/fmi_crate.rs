@@ -25,20 +25,34 @@ impl log::Log for Sink {
 fn the_fmi_crate_imports_the_fmu_and_reproduces_the_native_run() {
     let _ = log::set_logger(&Sink);
     log::set_max_level(log::LevelFilter::Warn);
-    let import = fmi::import::from_path::<Fmi2Import>(common::fmu_path()).unwrap_or_else(|e| panic!("{e}"));
+    let import =
+        fmi::import::from_path::<Fmi2Import>(common::fmu_path()).unwrap_or_else(|e| panic!("{e}"));
     let md = import.model_description();
     assert_eq!(md.guid, arm26::fmi2::guid());
-    let vr = |n: &str| md.model_variables.variables.iter().find(|v| v.name == n).map(|v| v.value_reference).unwrap_or_else(|| panic!("{n}"));
-    let stim: Vec<u32> = arm26::model::MUSCLE_NAMES.iter().map(|m| vr(&format!("{m}.u"))).collect();
+    let vr = |n: &str| {
+        md.model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == n)
+            .map(|v| v.value_reference)
+            .unwrap_or_else(|| panic!("{n}"))
+    };
+    let stim: Vec<u32> = arm26::model::MUSCLE_NAMES
+        .iter()
+        .map(|m| vr(&format!("{m}.u")))
+        .collect();
     let elbow = [vr("elbow.angle")];
-    let mut inst = import.instantiate_cs("fmi-crate", false, true).unwrap_or_else(|e| panic!("{e}"));
+    let mut inst = import
+        .instantiate_cs("fmi-crate", false, true)
+        .unwrap_or_else(|e| panic!("{e}"));
     Common::setup_experiment(&mut inst, None, 0.0, Some(1.0)).expect("setup");
     Common::enter_initialization_mode(&mut inst).expect("enter");
     Common::exit_initialization_mode(&mut inst).expect("exit");
     let mut via = Vec::new();
     for k in 0..1000 {
         let t = k as f64 * 1e-3;
-        inst.set_real(&stim, &arm26::reference::stimulation(t)).expect("u");
+        inst.set_real(&stim, &arm26::reference::stimulation(t))
+            .expect("u");
         inst.do_step(t, 1e-3, true).expect("step");
         let mut out = [0.0];
         inst.get_real(&elbow, &mut out).expect("get");
@@ -46,7 +60,11 @@ fn the_fmi_crate_imports_the_fmu_and_reproduces_the_native_run() {
     }
     Common::terminate(&mut inst).expect("terminate");
     let model = arm26::model::Arm26::new(arm26::model::ArmParams::default()).expect("model");
-    let init = arm26::simulation::InitialConditions { angles: arm26::reference::initial_angles(), velocities: [0.0; 2], stimulation: arm26::reference::PHASES[0] };
+    let init = arm26::simulation::InitialConditions {
+        angles: arm26::reference::initial_angles(),
+        velocities: [0.0; 2],
+        stimulation: arm26::reference::PHASES[0],
+    };
     let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
     for (k, got) in via.iter().enumerate() {
         let t = k as f64 * 1e-3;

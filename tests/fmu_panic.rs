@@ -15,7 +15,11 @@ fn a_panic_in_do_step_is_fatal_for_the_instance_only() {
     unsafe { std::env::remove_var("ARM26_FMU_TEST_PANIC") };
     match doomed.do_step(0.0, 0.01) {
         Err(ImportError::Call { status: 4, log, .. }) => {
-            assert!(log.iter().any(|m| m.text.contains("panic") && m.category == "logStatusFatal"), "{log:?}");
+            assert!(
+                log.iter()
+                    .any(|m| m.text.contains("panic") && m.category == "logStatusFatal"),
+                "{log:?}"
+            );
         }
         other => panic!("expected fmi2Fatal, got {other:?}"),
     }
@@ -25,5 +29,7 @@ fn a_panic_in_do_step_is_fatal_for_the_instance_only() {
         other => panic!("a poisoned instance must answer fmi2Fatal, got {other:?}"),
     }
     drop(doomed); // fmi2FreeInstance still works
-    healthy.do_step(0.0, 0.01).expect("other instances are unaffected");
+    healthy
+        .do_step(0.0, 0.01)
+        .expect("other instances are unaffected");
 }

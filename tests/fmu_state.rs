@@ -14,13 +14,21 @@ use arm26::simulation::{InitialConditions, Simulation};
 /// impulse; returns the elbow angle and the flexor force after every step.
 fn flexion(i: &mut Instance, from: usize, to: usize, impulse: f64) -> Vec<[f64; 2]> {
     let stim: Vec<u32> = (0..6).map(|k| ARM26_VR_STIMULATION + k).collect();
-    let out = [ARM26_VR_ANGLE + 1, ARM26_VR_MUSCLE_OUTPUTS + 2 * ARM26_VR_MUSCLE_STRIDE + ARM26_MUSCLE_F_MTU];
+    let out = [
+        ARM26_VR_ANGLE + 1,
+        ARM26_VR_MUSCLE_OUTPUTS + 2 * ARM26_VR_MUSCLE_STRIDE + ARM26_MUSCLE_F_MTU,
+    ];
     let mut rows = Vec::new();
     for k in from..to {
         let t = k as f64 * 1e-3;
         i.set_real(&stim, &reference::stimulation(t)).expect("u");
-        let tau = if (200..238).contains(&k) { impulse } else { 0.0 };
-        i.set_real(&[ARM26_VR_EXTERNAL_TORQUE + 1], &[tau]).expect("tau");
+        let tau = if (200..238).contains(&k) {
+            impulse
+        } else {
+            0.0
+        };
+        i.set_real(&[ARM26_VR_EXTERNAL_TORQUE + 1], &[tau])
+            .expect("tau");
         i.do_step(t, 1e-3).expect("step");
         let mut v = [0.0; 2];
         i.get_real(&out, &mut v).expect("get");
@@ -42,7 +50,10 @@ fn reset_gives_a_run_bit_identical_to_a_fresh_instance() {
     let mut fresh = common::ready(&fmu, "fresh");
     let f = flexion(&mut fresh, 0, 300, 5.0);
     assert_eq!(first, f, "first run differs from a fresh instance");
-    assert_eq!(again, f, "run after fmi2Reset differs from a fresh instance");
+    assert_eq!(
+        again, f,
+        "run after fmi2Reset differs from a fresh instance"
+    );
 }
 
 #[test]
@@ -65,7 +76,8 @@ fn a_saved_state_continues_bit_for_bit() {
 fn a_serialized_state_restores_in_another_instance() {
     let fmu = common::load_fmu();
     let mut a = common::ready(&fmu, "src");
-    a.set_real(&[ARM26_VR_EXTRA_DAMPING + 1], &[0.3]).expect("damping");
+    a.set_real(&[ARM26_VR_EXTRA_DAMPING + 1], &[0.3])
+        .expect("damping");
     flexion(&mut a, 0, 250, 0.0);
     let s = a.get_state().expect("state");
     let bytes = a.serialize_state(&s).expect("serialize");
@@ -104,7 +116,10 @@ fn corrupt_serialized_states_are_refused() {
     for (what, bytes) in cases {
         match a.deserialize_state(&bytes) {
             Err(arm26::master::ImportError::Call { status: 3, log, .. }) => {
-                assert!(log.iter().any(|m| m.text.contains("rejected")), "{what}: {log:?}");
+                assert!(
+                    log.iter().any(|m| m.text.contains("rejected")),
+                    "{what}: {log:?}"
+                );
             }
             Err(e) => panic!("{what}: {e}"),
             Ok(_) => panic!("{what}: a corrupt buffer was accepted"),
@@ -134,7 +149,10 @@ fn eight_instances_on_eight_threads_equal_the_serial_runs() {
             })
         })
         .collect();
-    let parallel: Vec<Vec<[f64; 2]>> = handles.into_iter().map(|h| h.join().expect("thread")).collect();
+    let parallel: Vec<Vec<[f64; 2]>> = handles
+        .into_iter()
+        .map(|h| h.join().expect("thread"))
+        .collect();
     assert_eq!(serial, parallel);
     // the impulses really differ
     assert_ne!(serial[0], serial[7]);
@@ -146,7 +164,11 @@ fn the_fmu_reproduces_the_native_simulation_exactly() {
     let mut i = common::ready(&fmu, "vs-native");
     let via_fmu = flexion(&mut i, 0, 1000, 5.0);
     let model = Arm26::new(ArmParams::default()).expect("model");
-    let init = InitialConditions { angles: reference::initial_angles(), velocities: [0.0; 2], stimulation: reference::PHASES[0] };
+    let init = InitialConditions {
+        angles: reference::initial_angles(),
+        velocities: [0.0; 2],
+        stimulation: reference::PHASES[0],
+    };
     let mut sim = Simulation::new(model, &init).expect("sim");
     let mut native = Vec::new();
     for k in 0..1000 {
@@ -154,10 +176,14 @@ fn the_fmu_reproduces_the_native_simulation_exactly() {
         for (m, u) in reference::stimulation(t).iter().enumerate() {
             sim.set_stimulation(m, *u).expect("u");
         }
-        sim.set_external_torque(1, if (200..238).contains(&k) { 5.0 } else { 0.0 }).expect("tau");
+        sim.set_external_torque(1, if (200..238).contains(&k) { 5.0 } else { 0.0 })
+            .expect("tau");
         sim.step_to(t + 1e-3).expect("step");
         let ev = sim.evaluate();
         native.push([ev.angle[1], ev.muscles[2].forces.f_mtu]);
     }
-    assert_eq!(via_fmu, native, "FMU and native Simulation must agree bit for bit");
+    assert_eq!(
+        via_fmu, native,
+        "FMU and native Simulation must agree bit for bit"
+    );
 }

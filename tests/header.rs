@@ -40,8 +40,14 @@ fn generate() -> String {
 fn committed_header_matches_the_sources() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/include/arm26.h");
     let generated = generate();
-    assert!(generated.contains("fmi2Status fmi2DoStep("), "header lacks fmi2DoStep:\n{generated}");
-    assert!(generated.contains("#define ARM26_VR_ANGLE 100"), "header lacks the value references");
+    assert!(
+        generated.contains("fmi2Status fmi2DoStep("),
+        "header lacks fmi2DoStep:\n{generated}"
+    );
+    assert!(
+        generated.contains("#define ARM26_VR_ANGLE 100"),
+        "header lacks the value references"
+    );
     if std::env::var_os("ARM26_UPDATE_HEADER").is_some() {
         std::fs::write(path, &generated).expect("write header");
     }

@@ -1,0 +1,72 @@
+//! The 1 s reference flexion through `Arm26.fmu` loaded in-process (the project's importer,
+//! 1 ms communication steps: set six stimulations, fmi2DoStep, get the elbow angle) against
+//! the native `Simulation` with the same 1 ms input hold, in one run.
+//! Target (issue 3): FMU ≤ 1.5× native.
+
+use arm26::fmi2::vr::*;
+use arm26::model::{Arm26, ArmParams};
+use arm26::reference;
+use arm26::simulation::{InitialConditions, Simulation};
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+
+fn package() -> std::path::PathBuf {
+    let out = std::env::temp_dir().join(format!("arm26-bench-{}.fmu", std::process::id()));
+    let ok = std::process::Command::new(env!("CARGO_BIN_EXE_arm26-fmu"))
+        .arg("--out")
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
+    assert!(ok, "packaging Arm26.fmu failed");
+    out
+}
+
+fn benches(c: &mut Criterion) {
+    let fmu = arm26::master::Fmu::load(package()).unwrap_or_else(|e| panic!("{e}"));
+    let stim: Vec<u32> = (0..6).map(|k| ARM26_VR_STIMULATION + k).collect();
+    let elbow = [ARM26_VR_ANGLE + 1];
+    let schedule: Vec<[f64; 6]> = (0..1000)
+        .map(|k| reference::stimulation(k as f64 * 1e-3))
+        .collect();
+    let mut group = c.benchmark_group("reference_flexion_1ms_steps");
+    group.bench_function("fmu_in_process", |b| {
+        b.iter(|| {
+            let mut i = fmu.instantiate("bench", false, false).expect("instance");
+            i.setup_experiment(None, 0.0, Some(1.0)).expect("setup");
+            i.enter_initialization_mode().expect("enter");
+            i.exit_initialization_mode().expect("exit");
+            let mut out = [0.0];
+            for (k, u) in schedule.iter().enumerate() {
+                i.set_real(&stim, u).expect("u");
+                i.do_step(k as f64 * 1e-3, 1e-3).expect("step");
+                i.get_real(&elbow, &mut out).expect("get");
+            }
+            black_box(out[0])
+        })
+    });
+    group.bench_function("native", |b| {
+        b.iter(|| {
+            let model = Arm26::new(ArmParams::default()).expect("model");
+            let init = InitialConditions {
+                angles: reference::initial_angles(),
+                velocities: [0.0; 2],
+                stimulation: reference::PHASES[0],
+            };
+            let mut sim = Simulation::new(model, &init).expect("sim");
+            let mut angle = 0.0;
+            for (k, u) in schedule.iter().enumerate() {
+                for (m, v) in u.iter().enumerate() {
+                    let _ = sim.set_stimulation(m, *v);
+                }
+                sim.step_to((k + 1) as f64 * 1e-3).expect("step");
+                angle = sim.elbow_angle();
+            }
+            black_box(angle)
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(fmu_bench, benches);
+criterion_main!(fmu_bench);
