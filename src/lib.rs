@@ -13,6 +13,7 @@
 // NaN-aware checks read `!(x > 0.0)` on purpose; index loops mirror the equations.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 
+pub mod control;
 pub mod fmi2;
 pub mod master;
 pub mod model;

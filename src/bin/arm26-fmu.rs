@@ -5,8 +5,7 @@
 //! `--write-description PATH` also writes the model description there (used to refresh
 //! the committed `fmu/modelDescription.xml`).
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn main() {
     if let Err(e) = run() {
@@ -39,57 +38,15 @@ fn run() -> Result<(), String> {
     }
     let lib = match lib {
         Some(l) => l,
-        None => {
-            // next to this program, or in deps/ where `cargo test` and `cargo run` leave the
-            // fresh build without copying it up: take the newer
-            let exe =
-                std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
-            let dir = exe.parent().unwrap_or(Path::new("."));
-            let candidates = [
-                dir.join("libarm26.so"),
-                dir.join("deps").join("libarm26.so"),
-            ];
-            let modified = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
-            candidates
-                .iter()
-                .filter(|p| modified(p).is_some())
-                .max_by_key(|p| modified(p))
-                .cloned()
-                .unwrap_or_else(|| candidates[0].clone())
-        }
+        None => arm26::fmi2::package::find_library(
+            &std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?,
+        ),
     };
-    let so = std::fs::read(&lib).map_err(|e| {
-        format!(
-            "cannot read the library {}: {e} (build it with cargo build --release)",
-            lib.display()
-        )
-    })?;
-    let xml = arm26::fmi2::model_description_xml();
     if let Some(p) = &description {
-        std::fs::write(p, &xml).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        std::fs::write(p, arm26::fmi2::model_description_xml())
+            .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
-    if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    let file =
-        std::fs::File::create(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
-    let html = arm26::fmi2::documentation::index_html();
-    let entries: [(&str, &[u8]); 3] = [
-        ("modelDescription.xml", xml.as_bytes()),
-        ("binaries/linux64/Arm26.so", &so),
-        ("documentation/index.html", html.as_bytes()),
-    ];
-    for (name, data) in entries {
-        zip.start_file(name, opts)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(data)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-    }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
+    arm26::fmi2::package::write_fmu(&lib, &out)?;
     println!("wrote {} (GUID {})", out.display(), arm26::fmi2::guid());
     Ok(())
 }

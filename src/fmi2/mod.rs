@@ -12,6 +12,7 @@ pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod model_description;
+pub mod package;
 pub mod snapshot;
 pub mod state_machine;
 pub mod variables;

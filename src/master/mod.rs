@@ -3,8 +3,16 @@
 //! nature; that code lives in `importer.rs` and `log.rs`, each block with its reason.
 #![allow(unsafe_code)]
 
+pub mod cosim;
+pub mod criteria;
 pub mod description;
+pub mod experiments;
+pub mod figures;
 pub mod importer;
 pub mod log;
+pub mod params;
+pub mod report;
+pub mod trace;
 
 pub use importer::{Fmu, ImportError, Instance, Instantiate, Success};
+pub use trace::Trace;

@@ -1,0 +1,203 @@
+//! The paper's criteria, computed from a recorded trace (elbow angle and velocity in rad,
+//! rad/s; reported in degrees).
+//!
+//! - Early velocity (Bhanpuri 2014; paper §2.2.3): the elbow velocity 155 ms after the
+//!   velocity first exceeds 10 °/s in magnitude [°/s].
+//! - Dysmetria: the paper's sentence is garbled (spec §6.4). Reading taken: the time of first
+//!   correction is the first time after the peak speed at which |θ̇| < 2 °/s or
+//!   |θ̈| < 2 °/s²; dysmetria is the position there minus the position at 1 s, signed along
+//!   the movement (positive = overshoot) [°].
+//! - Velocity quotient (eq. 6): θ̇(t_p) / θ̇(t_p + Δt), t_p the perturbation onset.
+//! - Feedback share: the largest, over time, of Σ_i |u_closed,i| / Σ_i (u_open,i + |u_closed,i|)
+//!   over the four elbow muscles [–] (our reading of "relative contribution of the feedback").
+//! - Peak forces: the elbow flexor's F_MTU and its contact force at ellipse 1, and the elbow
+//!   constraint force [N].
+
+use super::trace::Trace;
+
+/// The criteria of one run.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Criteria {
+    /// Early velocity [°/s] (NaN if the movement never reaches 10 °/s).
+    pub early_velocity: f64,
+    /// Dysmetria [°] (NaN if no correction point is found).
+    pub dysmetria: f64,
+    /// Time of first correction [s].
+    pub correction_time: f64,
+    /// Final angle at the end of the run [°].
+    pub final_angle: f64,
+    /// Peak feedback share of the stimulation [–].
+    pub feedback_share: f64,
+    /// Peak elbow-flexor MTU force [N].
+    pub peak_muscle_force: f64,
+    /// Peak elbow-flexor contact force at ellipse 1 [N].
+    pub peak_contact_force: f64,
+    /// Peak elbow constraint force [N].
+    pub peak_constraint_force: f64,
+}
+
+const ELBOW_MUSCLES: [&str; 4] = [
+    "Elbow_flexor",
+    "Elbow_extensor",
+    "biart_flexor",
+    "biart_extensor",
+];
+
+fn col<'a>(t: &'a Trace, name: &str) -> &'a [f64] {
+    t.column(name).unwrap_or(&[])
+}
+
+/// Early velocity [°/s] of a movement in direction `sign` (+1 flexion, −1 extension).
+pub fn early_velocity(t: &Trace) -> f64 {
+    let v = col(t, "elbow.velocity");
+    let thr = 10f64.to_radians();
+    match v.iter().position(|x| x.abs() > thr) {
+        Some(k) => t
+            .at("elbow.velocity", t.time[k] + 0.155)
+            .map_or(f64::NAN, f64::to_degrees),
+        None => f64::NAN,
+    }
+}
+
+/// (dysmetria [°], time of first correction [s]) for a movement in direction `sign`.
+pub fn dysmetria(t: &Trace, sign: f64) -> (f64, f64) {
+    let v = col(t, "elbow.velocity");
+    let a = col(t, "elbow.acceleration");
+    let th = col(t, "elbow.angle");
+    if v.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let peak = (0..v.len())
+        .max_by(|&i, &j| (v[i] * sign).total_cmp(&(v[j] * sign)))
+        .unwrap_or(0);
+    let (vt, at) = (2f64.to_radians(), 2f64.to_radians());
+    let Some(k) = (peak + 1..v.len()).find(|&k| v[k].abs() < vt || a[k].abs() < at) else {
+        return (f64::NAN, f64::NAN);
+    };
+    let end = th[th.len() - 1];
+    (((th[k] - end) * sign).to_degrees(), t.time[k])
+}
+
+/// Velocity quotient θ̇(t_p)/θ̇(t_p + Δt).
+pub fn velocity_quotient(t: &Trace, onset: f64, dt: f64) -> f64 {
+    match (
+        t.at("elbow.velocity", onset),
+        t.at("elbow.velocity", onset + dt),
+    ) {
+        (Some(a), Some(b)) => a / b,
+        _ => f64::NAN,
+    }
+}
+
+/// Peak feedback share of the stimulation over the elbow muscles.
+pub fn feedback_share(t: &Trace) -> f64 {
+    let n = t.time.len();
+    let mut best: f64 = 0.0;
+    for k in 0..n {
+        let (mut closed, mut total) = (0.0, 0.0);
+        for m in ELBOW_MUSCLES {
+            let c = col(t, &format!("u_closed.{m}"))
+                .get(k)
+                .copied()
+                .unwrap_or(0.0)
+                .abs();
+            let o = col(t, &format!("u_open.{m}"))
+                .get(k)
+                .copied()
+                .unwrap_or(0.0);
+            closed += c;
+            total += o + c;
+        }
+        if total > 0.0 {
+            best = best.max(closed / total);
+        }
+    }
+    best
+}
+
+fn peak(t: &Trace, name: &str) -> f64 {
+    col(t, name).iter().fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+/// All criteria of a run in direction `sign`.
+pub fn evaluate(t: &Trace, sign: f64) -> Criteria {
+    let (d, tc) = dysmetria(t, sign);
+    Criteria {
+        early_velocity: early_velocity(t),
+        dysmetria: d,
+        correction_time: tc,
+        final_angle: col(t, "elbow.angle")
+            .last()
+            .map_or(f64::NAN, |x| x.to_degrees()),
+        feedback_share: feedback_share(t),
+        peak_muscle_force: peak(t, "Elbow_flexor.F_MTU"),
+        peak_contact_force: peak(t, "Elbow_flexor.ellipse1.contact_force"),
+        peak_constraint_force: peak(t, "elbow.constraint_force"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A synthetic movement: a minimum-jerk flexion of 30° with an overshoot bump.
+    fn synthetic(overshoot: f64) -> Trace {
+        let m = crate::control::MinJerk {
+            start: 0.0,
+            end: (30f64 + overshoot).to_radians(),
+            onset: 0.1,
+            duration: 0.5,
+        };
+        let back = crate::control::MinJerk {
+            start: 0.0,
+            end: -overshoot.to_radians(),
+            onset: 0.6,
+            duration: 0.3,
+        };
+        let mut t = Trace::new(
+            "s",
+            vec![
+                "elbow.angle".into(),
+                "elbow.velocity".into(),
+                "elbow.acceleration".into(),
+            ],
+        );
+        let h = 1e-3;
+        for k in 0..=1000 {
+            let x = k as f64 * h;
+            let v = m.velocity(x) + back.velocity(x);
+            let a = (m.velocity(x + h) + back.velocity(x + h)
+                - m.velocity(x - h)
+                - back.velocity(x - h))
+                / (2.0 * h);
+            t.push(x, &[m.angle(x) + back.angle(x), v, a]);
+        }
+        t
+    }
+
+    #[test]
+    fn early_velocity_and_dysmetria_of_a_known_movement() {
+        let t = synthetic(0.0);
+        // threshold 10°/s is reached early; 155 ms later the velocity is well up
+        let ev = early_velocity(&t);
+        // independently: the first 1 ms grid point above 10 °/s, then 155 ms on
+        let m = crate::control::MinJerk { start: 0.0, end: 30f64.to_radians(), onset: 0.1, duration: 0.5 };
+        let t0 = (0..1000).map(|k| k as f64 * 1e-3).find(|&x| m.velocity(x).to_degrees() > 10.0).unwrap_or(0.0);
+        let want = m.velocity(t0 + 0.155).to_degrees();
+        assert!((ev - want).abs() < 1e-9, "{ev} vs {want}");
+        let (d, _) = dysmetria(&t, 1.0);
+        assert!(d.abs() < 0.05, "no overshoot: {d}");
+        let (d, tc) = dysmetria(&synthetic(3.0), 1.0);
+        assert!(
+            (d - 3.0).abs() < 0.1 && tc > 0.55 && tc < 0.65,
+            "overshoot 3°: {d} at {tc}"
+        );
+        assert!(
+            (velocity_quotient(&t, 0.35, 0.1)
+                - t.at("elbow.velocity", 0.35).unwrap_or(0.0)
+                    / t.at("elbow.velocity", 0.45).unwrap_or(1.0))
+            .abs()
+                < 1e-12
+        );
+    }
+}

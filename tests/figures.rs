@@ -1,0 +1,363 @@
+//! The figure module draws real PNG and SVG files, with text, and survives bad data.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use arm26::master::figures::{
+    bar_figure, line_figure, scatter_figure, Bar, FigureErrorKind, Panel, Point, Series, Style,
+};
+
+/// A fresh directory for one test's figures.
+fn out_dir(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("figures")
+        .join(test);
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A decoded PNG: width, height and RGB pixels.
+struct Image {
+    width: usize,
+    height: usize,
+    rgb: Vec<[u8; 3]>,
+}
+
+impl Image {
+    fn load(path: &Path) -> Image {
+        let decoder = png::Decoder::new(fs::File::open(path).unwrap());
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!(info.bit_depth, png::BitDepth::Eight);
+        let channels = match info.color_type {
+            png::ColorType::Rgb => 3,
+            png::ColorType::Rgba => 4,
+            other => panic!("unexpected PNG colour type {other:?}"),
+        };
+        let rgb = buf[..info.buffer_size()]
+            .chunks(channels)
+            .map(|p| [p[0], p[1], p[2]])
+            .collect();
+        Image {
+            width: info.width as usize,
+            height: info.height as usize,
+            rgb,
+        }
+    }
+
+    /// Pixels in rows `rows` that satisfy `pred`.
+    fn count(&self, rows: std::ops::Range<usize>, pred: impl Fn([u8; 3]) -> bool) -> usize {
+        rows.flat_map(|r| (0..self.width).map(move |c| r * self.width + c))
+            .filter(|&i| pred(self.rgb[i]))
+            .count()
+    }
+}
+
+fn dark(p: [u8; 3]) -> bool {
+    p.iter().all(|&c| c < 90)
+}
+
+/// Both files exist and are more than a blank canvas; returns the SVG text and the PNG.
+fn outputs(stem: &Path) -> (String, Image) {
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    let png_len = fs::metadata(&png).unwrap().len();
+    let svg_len = fs::metadata(&svg).unwrap().len();
+    assert!(
+        png_len > 10_000,
+        "{} is only {png_len} bytes",
+        png.display()
+    );
+    assert!(svg_len > 5_000, "{} is only {svg_len} bytes", svg.display());
+    (fs::read_to_string(&svg).unwrap(), Image::load(&png))
+}
+
+/// The SVG holds `label` as the content of a text element.
+fn has_text(svg: &str, label: &str) -> bool {
+    // plotters writes the text on its own line between the tags.
+    svg.lines().any(|l| l.trim() == label) || svg.contains(&format!(">{label}<"))
+}
+
+fn series(label: &str, f: impl Fn(f64) -> f64, style: Style) -> Series {
+    let x: Vec<f64> = (0..=200).map(|i| i as f64 * 0.01).collect();
+    let y = x.iter().map(|&t| f(t)).collect();
+    Series::new(label, x, y, style)
+}
+
+#[test]
+fn line_figure_draws_a_grid_with_text_legends_and_gaps() {
+    let dir = out_dir("line");
+    let stem = dir.join("fig6");
+    let mut gappy = series("with gaps", |t| (3.0 * t).cos(), Style::dashed(1));
+    gappy.y[50] = f64::NAN;
+    gappy.y[120] = f64::INFINITY;
+    gappy.x[150] = f64::NEG_INFINITY;
+    let ghost = Series::new(
+        "all NaN",
+        vec![0.0, 1.0],
+        vec![f64::NAN, f64::NAN],
+        Style::solid(3),
+    );
+    let panels = vec![
+        Panel {
+            title: "A  elbow angle".into(),
+            x_label: "time (s)".into(),
+            y_label: "angle (rad)".into(),
+            series: vec![series("model", |t| (3.0 * t).sin(), Style::solid(0)), gappy],
+        },
+        Panel {
+            title: "B  velocity".into(),
+            x_label: "time (s)".into(),
+            y_label: "velocity (rad/s)".into(),
+            series: vec![
+                series("fast", |t| t * t, Style::solid(2)),
+                series("slow", |t| 0.5 * t, Style::dotted(4)),
+            ],
+        },
+        Panel {
+            title: "C  flat".into(),
+            x_label: "time (s)".into(),
+            y_label: "activation".into(),
+            series: vec![series("constant", |_| 0.25, Style::solid(5)), ghost],
+        },
+        Panel {
+            title: "D  zero".into(),
+            x_label: "time (s)".into(),
+            y_label: "torque (N m)".into(),
+            series: vec![series("zero", |_| 0.0, Style::dashed(0))],
+        },
+    ];
+    line_figure(&stem, "Figure 6", &panels, 2).unwrap();
+    let (svg, img) = outputs(&stem);
+    assert_eq!((img.width, img.height), (1200, 900));
+    for text in [
+        "Figure 6",
+        "A  elbow angle",
+        "D  zero",
+        "model",
+        "with gaps",
+        "all NaN",
+        "slow",
+        "time (s)",
+        "velocity (rad/s)",
+    ] {
+        assert!(has_text(&svg, text), "SVG lacks the text {text:?}");
+    }
+    // The font really rendered: the title band (top 60 rows) holds only the title.
+    let title_ink = img.count(0..60, dark);
+    assert!(
+        title_ink > 300,
+        "only {title_ink} dark pixels in the title band"
+    );
+    // Tick labels and axis descriptions also put ink below it, and the lines their colour.
+    assert!(img.count(60..900, dark) > 5_000);
+    let blue = img.count(60..900, |p| p == [31, 119, 180]);
+    assert!(blue > 500, "only {blue} pixels of the first palette colour");
+}
+
+#[test]
+fn line_figure_with_one_column_and_a_dotted_stem() {
+    let dir = out_dir("column");
+    let stem = dir.join("fig.6a");
+    let p = Panel {
+        title: "single".into(),
+        x_label: "x".into(),
+        y_label: "y".into(),
+        series: vec![series("s", |t| t, Style::solid(12))],
+    };
+    line_figure(&stem, "one", &[p.clone(), p.clone(), p], 1).unwrap();
+    // The stem's dot is kept: fig.6a.png, not fig.png.
+    let png = dir.join("fig.6a.png");
+    let img = Image::load(&png);
+    assert_eq!((img.width, img.height), (600, 60 + 3 * 420));
+    assert!(dir.join("fig.6a.svg").exists());
+}
+
+#[test]
+fn line_figure_survives_extreme_and_missing_data() {
+    let dir = out_dir("extreme");
+    let cases: Vec<(&str, Vec<f64>, Vec<f64>)> = vec![
+        ("huge", vec![0.0, 1.0, 2.0], vec![-1e308, 1e308, f64::MAX]),
+        ("tiny", vec![0.0, 1e-300, 2e-300], vec![1e-310, 2e-310, 0.0]),
+        ("big flat", vec![1e15, 1e15, 1e15], vec![7e20, 7e20, 7e20]),
+        ("single", vec![3.0], vec![4.0]),
+        ("empty", vec![], vec![]),
+        ("nan", vec![f64::NAN; 3], vec![f64::NAN; 3]),
+    ];
+    for (name, x, y) in cases {
+        let panel = Panel {
+            title: name.into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![Series::new(name, x, y, Style::solid(0))],
+        };
+        let stem = dir.join(name.replace(' ', "_"));
+        line_figure(&stem, name, &[panel], 1).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let svg = fs::read_to_string(stem.with_extension("svg")).unwrap();
+        assert!(has_text(&svg, name), "{name}: legend entry lost");
+    }
+}
+
+#[test]
+fn bar_figure_draws_grouped_bars_with_text() {
+    let dir = out_dir("bar");
+    let stem = dir.join("fig7a");
+    let mut bars = Vec::new();
+    for (g, group) in ["10 deg", "30 deg", "50 deg"].iter().enumerate() {
+        for (l, label) in ["slow", "medium", "fast"].iter().enumerate() {
+            bars.push(Bar {
+                group: group.to_string(),
+                label: label.to_string(),
+                value: 0.6 + 0.1 * g as f64 + 0.15 * l as f64,
+            });
+        }
+    }
+    bars.push(Bar {
+        group: "70 deg".into(),
+        label: "slow".into(),
+        value: -0.2,
+    });
+    bars.push(Bar {
+        group: "70 deg".into(),
+        label: "missing".into(),
+        value: f64::NAN,
+    });
+    bar_figure(&stem, "Figure 7A", "velocity quotient", &bars).unwrap();
+    let (svg, img) = outputs(&stem);
+    for text in [
+        "Figure 7A",
+        "velocity quotient",
+        "10 deg",
+        "70 deg",
+        "slow",
+        "fast",
+        "missing",
+    ] {
+        assert!(has_text(&svg, text), "SVG lacks the text {text:?}");
+    }
+    assert!(img.count(0..60, dark) > 300, "no title ink");
+    // Bars of the second label are filled with the second palette colour.
+    assert!(img.count(60..img.height, |p| p == [255, 127, 14]) > 2_000);
+}
+
+#[test]
+fn scatter_figure_draws_labelled_points_with_error_bars() {
+    let dir = out_dir("scatter");
+    let stem = dir.join("fig5a");
+    let points = vec![
+        Point {
+            label: "healthy".into(),
+            x: 0.0,
+            y: 0.0,
+            x_err: None,
+            y_err: None,
+        },
+        Point {
+            label: "cerebellar".into(),
+            x: -0.8,
+            y: 2.5,
+            x_err: Some(0.2),
+            y_err: Some(-0.5),
+        },
+        Point {
+            label: "delay 40 ms".into(),
+            x: -0.3,
+            y: 1.1,
+            x_err: Some(f64::NAN),
+            y_err: Some(0.3),
+        },
+        Point {
+            label: "invalid".into(),
+            x: f64::NAN,
+            y: 1.0,
+            x_err: None,
+            y_err: None,
+        },
+    ];
+    scatter_figure(
+        &stem,
+        "Figure 5A",
+        "early velocity difference (rad/s)",
+        "dysmetria difference (deg)",
+        &points,
+    )
+    .unwrap();
+    let (svg, img) = outputs(&stem);
+    for text in [
+        "Figure 5A",
+        "healthy",
+        "cerebellar",
+        "delay 40 ms",
+        "early velocity difference (rad/s)",
+        "dysmetria difference (deg)",
+    ] {
+        assert!(has_text(&svg, text), "SVG lacks the text {text:?}");
+    }
+    assert!(!has_text(&svg, "invalid"), "a NaN point was drawn");
+    assert!(img.count(0..60, dark) > 300, "no title ink");
+}
+
+#[test]
+fn empty_and_inconsistent_inputs_are_errors_naming_the_file() {
+    let dir = out_dir("errors");
+    let stem = dir.join("bad");
+    let empty = line_figure(&stem, "t", &[], 2).unwrap_err();
+    assert!(matches!(empty.kind, FigureErrorKind::Empty(_)));
+    assert_eq!(empty.path, dir.join("bad.png"));
+    let shown = empty.to_string();
+    assert!(
+        shown.contains("bad.png") && shown.contains("no panels"),
+        "{shown}"
+    );
+    let _: &dyn std::error::Error = &empty;
+
+    let no_series = Panel {
+        title: "lonely".into(),
+        ..Panel::default()
+    };
+    let e = line_figure(&stem, "t", &[no_series], 1).unwrap_err();
+    assert!(matches!(e.kind, FigureErrorKind::Empty(_)), "{e}");
+    assert!(e.to_string().contains("lonely"));
+
+    let p = Panel {
+        series: vec![series("s", |t| t, Style::default())],
+        ..Panel::default()
+    };
+    let e = line_figure(&stem, "t", &[p], 0).unwrap_err();
+    assert!(matches!(e.kind, FigureErrorKind::Invalid(_)), "{e}");
+
+    let mismatched = Panel {
+        series: vec![Series::new(
+            "m",
+            vec![1.0, 2.0],
+            vec![1.0],
+            Style::default(),
+        )],
+        ..Panel::default()
+    };
+    let e = line_figure(&stem, "t", &[mismatched], 1).unwrap_err();
+    assert!(matches!(e.kind, FigureErrorKind::Invalid(_)), "{e}");
+    assert!(e.to_string().contains("'m'"), "{e}");
+
+    let e = bar_figure(&stem, "t", "y", &[]).unwrap_err();
+    assert!(matches!(e.kind, FigureErrorKind::Empty(_)), "{e}");
+    let e = scatter_figure(&stem, "t", "x", "y", &[]).unwrap_err();
+    assert!(matches!(e.kind, FigureErrorKind::Empty(_)), "{e}");
+    assert!(!dir.join("bad.png").exists() && !dir.join("bad.svg").exists());
+}
+
+#[test]
+fn an_unwritable_path_is_an_error_not_a_panic() {
+    let dir = out_dir("unwritable");
+    let stem = dir.join("no such dir").join("fig");
+    let bars = [Bar {
+        group: "g".into(),
+        label: "l".into(),
+        value: 1.0,
+    }];
+    let e = bar_figure(&stem, "t", "y", &bars).unwrap_err();
+    assert!(matches!(e.kind, FigureErrorKind::Draw(_)), "{e}");
+    assert!(e.to_string().contains("no such dir"), "{e}");
+}
