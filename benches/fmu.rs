@@ -1,7 +1,9 @@
 //! The 1 s reference flexion through `Arm26.fmu` loaded in-process (the project's importer,
 //! 1 ms communication steps: set six stimulations, fmi2DoStep, get the elbow angle) against
 //! the native `Simulation` with the same 1 ms input hold, in one run.
-//! Target (issue 3): FMU ≤ 1.5× native.
+//! Target (issue 3): FMU ≤ 1.5× native. The native loop is measured twice: reading the
+//! output through `evaluate()` each step (what fmi2GetReal of any output costs) and reading
+//! the elbow angle straight from the state.
 
 use arm26::fmi2::vr::*;
 use arm26::model::{Arm26, ArmParams};
@@ -45,26 +47,33 @@ fn benches(c: &mut Criterion) {
             black_box(out[0])
         })
     });
-    group.bench_function("native", |b| {
-        b.iter(|| {
-            let model = Arm26::new(ArmParams::default()).expect("model");
-            let init = InitialConditions {
-                angles: reference::initial_angles(),
-                velocities: [0.0; 2],
-                stimulation: reference::PHASES[0],
-            };
-            let mut sim = Simulation::new(model, &init).expect("sim");
-            let mut angle = 0.0;
-            for (k, u) in schedule.iter().enumerate() {
-                for (m, v) in u.iter().enumerate() {
-                    let _ = sim.set_stimulation(m, *v);
+    for (label, with_outputs) in [("native_with_outputs", true), ("native_state_only", false)] {
+        group.bench_function(label, |b| {
+            b.iter(|| {
+                let model = Arm26::new(ArmParams::default()).expect("model");
+                let init = InitialConditions {
+                    angles: reference::initial_angles(),
+                    velocities: [0.0; 2],
+                    stimulation: reference::PHASES[0],
+                };
+                let mut sim = Simulation::new(model, &init).expect("sim");
+                let mut angle = 0.0;
+                for (k, u) in schedule.iter().enumerate() {
+                    for (m, v) in u.iter().enumerate() {
+                        let _ = sim.set_stimulation(m, *v);
+                    }
+                    sim.step_to((k + 1) as f64 * 1e-3).expect("step");
+                    // like fmi2GetReal: the outputs derived from the state, or the state alone
+                    angle = if with_outputs {
+                        sim.evaluate().angle[1]
+                    } else {
+                        sim.elbow_angle()
+                    };
                 }
-                sim.step_to((k + 1) as f64 * 1e-3).expect("step");
-                angle = sim.elbow_angle();
-            }
-            black_box(angle)
-        })
-    });
+                black_box(angle)
+            })
+        });
+    }
     group.finish();
 }
 

@@ -145,6 +145,8 @@ fn line_figure_draws_a_grid_with_text_legends_and_gaps() {
     ] {
         assert!(has_text(&svg, text), "SVG lacks the text {text:?}");
     }
+    // Panel D's zero line gets a "0.0" tick, not plotters' "-0.0".
+    assert!(has_text(&svg, "0.0") && !has_text(&svg, "-0.0"));
     // The font really rendered: the title band (top 60 rows) holds only the title.
     let title_ink = img.count(0..60, dark);
     assert!(

@@ -181,8 +181,16 @@ mod tests {
         // threshold 10°/s is reached early; 155 ms later the velocity is well up
         let ev = early_velocity(&t);
         // independently: the first 1 ms grid point above 10 °/s, then 155 ms on
-        let m = crate::control::MinJerk { start: 0.0, end: 30f64.to_radians(), onset: 0.1, duration: 0.5 };
-        let t0 = (0..1000).map(|k| k as f64 * 1e-3).find(|&x| m.velocity(x).to_degrees() > 10.0).unwrap_or(0.0);
+        let m = crate::control::MinJerk {
+            start: 0.0,
+            end: 30f64.to_radians(),
+            onset: 0.1,
+            duration: 0.5,
+        };
+        let t0 = (0..1000)
+            .map(|k| k as f64 * 1e-3)
+            .find(|&x| m.velocity(x).to_degrees() > 10.0)
+            .unwrap_or(0.0);
         let want = m.velocity(t0 + 0.155).to_degrees();
         assert!((ev - want).abs() < 1e-9, "{ev} vs {want}");
         let (d, _) = dysmetria(&t, 1.0);

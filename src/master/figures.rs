@@ -398,7 +398,7 @@ impl Ticks {
 
     fn format(&self, v: f64) -> String {
         let d = self.digits;
-        let s = if v == 0.0 {
+        let s = if self.scientific && v == 0.0 {
             "0".to_string()
         } else if self.scientific {
             format!("{v:.d$e}")

@@ -1,0 +1,167 @@
+//! The master's experiments through the real `Arm26.fmu` with the committed parameters:
+//! the findings of model-spec §8.1 (those that hold are asserted; those that fail with the
+//! interim parameters are asserted to be reported as failing, so a change in either
+//! direction is noticed), the golden reference run, and the same experiment through the
+//! FMU and through `Simulation`.
+
+mod common;
+use arm26::master::cosim;
+use arm26::master::experiments::{self, Report};
+use arm26::master::params::ControlParams;
+use std::sync::OnceLock;
+
+fn params() -> ControlParams {
+    ControlParams::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/params/control.json"
+    )))
+    .unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn report() -> &'static Report {
+    static R: OnceLock<Report> = OnceLock::new();
+    R.get_or_init(|| {
+        let fmu = common::load_fmu();
+        experiments::reproduce(&fmu, &params(), "all", &mut |_| {})
+            .unwrap_or_else(|e| panic!("{e}"))
+    })
+}
+
+#[test]
+fn every_experiment_runs_and_the_unperturbed_feedback_is_exactly_zero() {
+    let r = report();
+    assert_eq!(
+        r.runs.len(),
+        37,
+        "runs: {:?}",
+        r.runs.iter().map(|x| &x.name).collect::<Vec<_>>()
+    );
+    let closed = r.run("reference_closed_50ms").expect("closed reference");
+    for (k, n) in closed.trace.names.iter().enumerate() {
+        if n.starts_with("u_closed.") {
+            assert!(
+                closed.trace.values[k].iter().all(|v| *v == 0.0),
+                "{n} not zero"
+            );
+        }
+    }
+    // and the closed loop without a perturbation is the reference, bit for bit
+    let reference = r.run("reference").expect("reference");
+    assert_eq!(
+        closed.trace.column("elbow.angle"),
+        reference.trace.column("elbow.angle")
+    );
+}
+
+#[test]
+fn the_papers_findings_hold_or_are_reported_as_failing() {
+    let r = report();
+    assert_eq!(r.findings.len(), 16);
+    let holds = |needle: &str| {
+        r.findings
+            .iter()
+            .find(|f| f.0.contains(needle))
+            .map(|f| f.1)
+            .unwrap_or_else(|| panic!("finding {needle:?} missing"))
+    };
+    // hold with the interim parameters (params/control.json)
+    for f in [
+        "inertia_plus: early velocity ↓ and dysmetria ↑",
+        "damping_plus: early velocity ↓ and dysmetria ↓",
+        "without feedback misses the target",
+        "flexion_with: the pulse raises",
+        "extension_with: the pulse raises",
+        "inertia_plus raises muscle, contact",
+        "flexion with a pulse against the movement raises",
+    ] {
+        assert!(
+            holds(f),
+            "expected to hold: {f}\n{}",
+            arm26::master::report::summary_terminal(r)
+        );
+    }
+    // fail with them, as the independent check of the issue predicted (reported, not hidden)
+    for f in [
+        "open loop tracks minimum jerk",
+        "inertia_minus: early velocity ↑",
+        "damping_minus",
+        "overshoots with the open-loop muscle model",
+        "oscillates around the target",
+        "flexion_against",
+        "extension_against",
+    ] {
+        assert!(!holds(f), "now holds, update the README and this test: {f}");
+    }
+    let md = arm26::master::report::summary_markdown(r);
+    assert!(md.contains("| finding | holds | detail |") && md.contains("**no**"));
+}
+
+#[test]
+fn the_reference_run_matches_the_golden_csv() {
+    let r = report();
+    let reference = &r.run("reference").expect("reference").trace;
+    let cols = [
+        "elbow.angle",
+        "elbow.velocity",
+        "Elbow_flexor.F_MTU",
+        "Elbow_flexor.ellipse1.contact_force",
+        "elbow.constraint_force",
+    ];
+    let mut csv = format!("time,{}\n", cols.join(","));
+    for k in (0..=1000).step_by(10) {
+        let t = k as f64 * 1e-3;
+        csv.push_str(&format!("{t}"));
+        for c in cols {
+            csv.push_str(&format!(",{:e}", reference.at(c, t).unwrap_or(f64::NAN)));
+        }
+        csv.push('\n');
+    }
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/golden/reference_flexion.csv"
+    );
+    if std::env::var_os("ARM26_UPDATE_GOLDEN").is_some() {
+        std::fs::write(path, &csv).expect("write golden");
+    }
+    let golden =
+        std::fs::read_to_string(path).expect("golden CSV (regenerate with ARM26_UPDATE_GOLDEN=1)");
+    // tolerance: 1e-9 relative (or absolute on a scale of 1 for angles, 100 N for forces)
+    for (a, b) in golden.lines().skip(1).zip(csv.lines().skip(1)) {
+        for (k, (x, y)) in a.split(',').zip(b.split(',')).enumerate().skip(1) {
+            let (x, y): (f64, f64) = (x.parse().unwrap_or(f64::NAN), y.parse().unwrap_or(f64::NAN));
+            let scale = if k <= 2 { 1.0 } else { 100.0 };
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(scale),
+                "row {a}: column {} golden {x} vs {y}",
+                cols[k - 1]
+            );
+        }
+    }
+}
+
+#[test]
+fn the_same_experiment_through_the_fmu_and_through_simulation_agrees() {
+    let r = report();
+    let via_fmu = &r.run("reference").expect("reference").trace;
+    let open = r.open_loops[0].1;
+    let p = params();
+    let model = arm26::model::Arm26::new(arm26::model::ArmParams::default()).expect("model");
+    let init = arm26::simulation::InitialConditions {
+        angles: [30f64.to_radians(), p.flexion.start_deg.to_radians()],
+        velocities: [0.0; 2],
+        stimulation: open.u0,
+    };
+    let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
+    let points = cosim::communication_points(p.duration, p.dt, &open.switch_times());
+    assert_eq!(points, via_fmu.time, "same communication points");
+    let angle = via_fmu.column("elbow.angle").expect("angle");
+    for k in 0..points.len() {
+        assert_eq!(sim.elbow_angle(), angle[k], "t = {}", points[k]);
+        if k + 1 < points.len() {
+            for (i, u) in open.open_loop(points[k]).iter().enumerate() {
+                sim.set_stimulation(i, *u).expect("u");
+            }
+            sim.step_to(points[k + 1]).expect("step");
+        }
+    }
+}
