@@ -133,8 +133,10 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     Ok(())
 }
 
-fn write_figures(_rep: &Report, _dir: &Path) -> Result<(), String> {
-    Ok(())
+fn write_figures(rep: &Report, dir: &Path) -> Result<(), String> {
+    arm26::master::paper_figures::write_all(rep, &dir.join("figures"))
+        .map(|_| ())
+        .map_err(|e| e.to_string())
 }
 
 fn tune(common: &Common, write: bool) -> Result<(), String> {

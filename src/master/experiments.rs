@@ -565,6 +565,9 @@ fn crossings(t: &Trace, target: f64, t_from: f64) -> usize {
     n
 }
 
+/// A run variant: name, reflex delay (closed loop), torque model (with its feedback).
+type Variant<'a> = (&'a str, Option<f64>, Option<Option<JointPd>>);
+
 fn run_dynamic(
     ctx: &Ctx<'_>,
     report: &mut Report,
@@ -605,15 +608,31 @@ fn run_dynamic(
             .unwrap_or(0);
         let onset = (r.trace.time[k] / p.dt).round() * p.dt;
         let lam = Arc::new(r.spindle.clone());
+        let pd = JointPd {
+            kp: p.torque_feedback.kp,
+            kd: p.torque_feedback.kd,
+            delay: p.torque_feedback.delay,
+        };
+        let drive = |fb: Option<JointPd>| {
+            Arc::new(TorqueDrive {
+                torque: r.grid_torque.clone(),
+                angle: r.grid_angle.clone(),
+                velocity: r.grid_velocity.clone(),
+                feedback: fb,
+            })
+        };
         for (dir, torque) in [
             ("with", sign * p.impulse_torque),
             ("against", -sign * p.impulse_torque),
         ] {
-            for (variant, delay) in [
-                ("closed_50ms", Some(p.reflex.long_delay)),
-                ("closed_25ms", Some(p.reflex.short_delay)),
-                ("open", None),
-            ] {
+            let variants: [Variant; 5] = [
+                ("closed_50ms", Some(p.reflex.long_delay), None),
+                ("closed_25ms", Some(p.reflex.short_delay), None),
+                ("open", None, None),
+                ("torque_open", None, Some(None)),
+                ("torque_feedback", None, Some(Some(pd))),
+            ];
+            for (variant, delay, torque_model) in variants {
                 let name = format!("dynamic_{mv_name}_{dir}_{variant}");
                 progress(&name);
                 let mut s = ctx.spec(&name, m, open);
@@ -624,6 +643,10 @@ fn run_dynamic(
                 });
                 if let Some(d) = delay {
                     s.reflex = Some((ctx.gains(d), lam.clone()));
+                }
+                if let Some(fb) = torque_model {
+                    s.open_loop = None;
+                    s.torque_drive = Some(drive(fb));
                 }
                 let run = ctx.record(report, &s, &format!("{mv_name}, pulse {torque:+} N m {dir} the movement at {onset:.3} s, {variant}"), sign)?;
                 let q1 = criteria::velocity_quotient(&run.trace, onset, 0.0375);

@@ -188,7 +188,12 @@ fn unpack(archive: &Path, dir: &Path) -> Result<(), ImportError> {
             .by_index(i)
             .map_err(|e| ImportError::Zip(archive.into(), e.to_string()))?;
         let name = entry.name().to_owned();
-        let Some(rel) = entry.enclosed_name() else {
+        // refuse absolute names outright (zip would quietly make them relative), `..`
+        // components and links
+        let absolute = name.starts_with('/')
+            || name.starts_with('\\')
+            || name.as_bytes().get(1) == Some(&b':');
+        let Some(rel) = entry.enclosed_name().filter(|_| !absolute) else {
             return Err(ImportError::UnsafeEntry(name));
         };
         if entry.is_symlink() {

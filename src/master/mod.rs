@@ -10,6 +10,7 @@ pub mod experiments;
 pub mod figures;
 pub mod importer;
 pub mod log;
+pub mod paper_figures;
 pub mod params;
 pub mod report;
 pub mod trace;

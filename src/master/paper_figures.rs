@@ -1,0 +1,293 @@
+//! The paper's figures from a [`Report`]: 5A/5B (static perturbations), 6A–D (open loop,
+//! closed loop, torque-driven without and with feedback), 7A/7B (torque pulses), 8 (pulses: the
+//! same four models) and 9A/9B (internal forces of the elbow flexor), each as PNG and SVG.
+
+use super::experiments::Report;
+use super::figures::{
+    bar_figure, line_figure, scatter_figure, Bar, FigureError, Panel, Point, Series, Style,
+};
+use super::trace::Trace;
+use std::path::Path;
+
+const STATIC: [(&str, &str); 4] = [
+    ("inertia_plus", "inertia +"),
+    ("inertia_minus", "inertia −"),
+    ("damping_plus", "damping +"),
+    ("damping_minus", "damping −"),
+];
+
+fn series(t: &Trace, col: &str, label: &str, style: Style, degrees: bool) -> Series {
+    let y = t
+        .column(col)
+        .unwrap_or(&[])
+        .iter()
+        .map(|v| if degrees { v.to_degrees() } else { *v })
+        .collect();
+    Series::new(label, t.time.clone(), y, style)
+}
+
+fn angle_panel(r: &Report, title: &str, reference: &str, runs: &[(String, String)]) -> Panel {
+    let mut s = Vec::new();
+    if let Some(x) = r.run(reference) {
+        s.push(series(
+            &x.trace,
+            "elbow.angle",
+            "reference",
+            Style::dashed(0),
+            true,
+        ));
+    }
+    for (k, (name, label)) in runs.iter().enumerate() {
+        if let Some(x) = r.run(name) {
+            s.push(series(
+                &x.trace,
+                "elbow.angle",
+                label,
+                Style::solid(k + 1),
+                true,
+            ));
+        }
+    }
+    Panel {
+        title: title.into(),
+        x_label: "time [s]".into(),
+        y_label: "elbow angle [°]".into(),
+        series: s,
+    }
+}
+
+fn static_runs(variant: &str) -> Vec<(String, String)> {
+    STATIC
+        .iter()
+        .map(|(c, l)| (format!("static_{c}_{variant}"), (*l).to_string()))
+        .collect()
+}
+
+fn dynamic_runs(variant: &str) -> Vec<(String, String)> {
+    [
+        "flexion_with",
+        "flexion_against",
+        "extension_with",
+        "extension_against",
+    ]
+    .iter()
+    .map(|c| (format!("dynamic_{c}_{variant}"), c.replace('_', " ")))
+    .collect()
+}
+
+/// Writes every figure into `dir` (created if needed). Figures whose runs are missing (a
+/// partial `arm26 run`) are skipped.
+pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
+    let _ = std::fs::create_dir_all(dir);
+    let mut written = Vec::new();
+    let has = |name: &str| r.run(name).is_some();
+    if has("static_inertia_plus_closed_50ms") {
+        line_figure(
+            &dir.join("fig5b_static_closed_loop"),
+            "Figure 5B: static perturbations, closed loop (50 ms)",
+            &[angle_panel(
+                r,
+                "elbow angle",
+                "reference",
+                &static_runs("closed_50ms"),
+            )],
+            1,
+        )?;
+        written.push("fig5b_static_closed_loop".into());
+        let points: Vec<Point> = STATIC
+            .iter()
+            .filter_map(|(c, l)| {
+                r.static_deltas
+                    .iter()
+                    .find(|d| d.0 == *c && d.1 == "closed_50ms")
+                    .map(|d| Point {
+                        label: (*l).into(),
+                        x: d.2,
+                        y: d.3,
+                        x_err: None,
+                        y_err: None,
+                    })
+            })
+            .collect();
+        scatter_figure(
+            &dir.join("fig5a_early_velocity_vs_dysmetria"),
+            "Figure 5A: early velocity vs dysmetria (closed loop 50 ms)",
+            "Δ early velocity [°/s]",
+            "Δ dysmetria [°]",
+            &points,
+        )?;
+        written.push("fig5a_early_velocity_vs_dysmetria".into());
+        let panels = [
+            angle_panel(
+                r,
+                "A  musculoskeletal, open loop",
+                "reference",
+                &static_runs("open"),
+            ),
+            angle_panel(
+                r,
+                "B  musculoskeletal, closed loop (50 ms)",
+                "reference",
+                &static_runs("closed_50ms"),
+            ),
+            angle_panel(
+                r,
+                "C  torque-driven, open loop",
+                "torque_reference",
+                &static_runs("torque_open"),
+            ),
+            angle_panel(
+                r,
+                "D  torque-driven, 100 ms feedback",
+                "torque_reference",
+                &static_runs("torque_feedback"),
+            ),
+        ];
+        line_figure(
+            &dir.join("fig6_comparison"),
+            "Figure 6: open loop, closed loop and torque-driven model",
+            &panels,
+            2,
+        )?;
+        written.push("fig6_comparison".into());
+    }
+    if has("dynamic_flexion_with_closed_50ms") {
+        let mut bars = Vec::new();
+        for (case, variant, q1, q2) in r.quotients.iter().filter(|q| q.1 == "closed_50ms") {
+            bars.push(Bar {
+                group: case.replace('_', " "),
+                label: "Δt = 37.5 ms".into(),
+                value: *q1,
+            });
+            bars.push(Bar {
+                group: case.replace('_', " "),
+                label: "Δt = 100 ms".into(),
+                value: *q2,
+            });
+            let _ = variant;
+        }
+        bar_figure(
+            &dir.join("fig7a_velocity_quotients"),
+            "Figure 7A: velocity quotient (closed loop 50 ms)",
+            "θ̇(t_p) / θ̇(t_p + Δt)",
+            &bars,
+        )?;
+        written.push("fig7a_velocity_quotients".into());
+        let mut p = angle_panel(
+            r,
+            "elbow angle",
+            "dynamic_flexion_reference",
+            &dynamic_runs("closed_50ms"),
+        );
+        if let Some(x) = r.run("dynamic_extension_reference") {
+            p.series.insert(
+                1,
+                series(
+                    &x.trace,
+                    "elbow.angle",
+                    "reference (extension)",
+                    Style::dashed(0),
+                    true,
+                ),
+            );
+        }
+        line_figure(
+            &dir.join("fig7b_pulses"),
+            "Figure 7B: torque pulses, closed loop (50 ms)",
+            &[p],
+            1,
+        )?;
+        written.push("fig7b_pulses".into());
+        let panels: Vec<Panel> = [
+            ("open", "A  musculoskeletal, open loop"),
+            ("closed_50ms", "B  musculoskeletal, closed loop (50 ms)"),
+            ("torque_open", "C  torque-driven, open loop"),
+            ("torque_feedback", "D  torque-driven, 100 ms feedback"),
+        ]
+        .iter()
+        .map(|(v, t)| angle_panel(r, t, "dynamic_flexion_reference", &dynamic_runs(v)))
+        .collect();
+        line_figure(
+            &dir.join("fig8_pulses_comparison"),
+            "Figure 8: torque pulses, open loop, closed loop and torque-driven model",
+            &panels,
+            2,
+        )?;
+        written.push("fig8_pulses_comparison".into());
+    }
+    for (file, title, run, reference) in [
+        (
+            "fig9a_internal_forces_inertia",
+            "Figure 9A: elbow flexor, increased inertia",
+            "static_inertia_plus_closed_50ms",
+            "reference",
+        ),
+        (
+            "fig9b_internal_forces_pulse",
+            "Figure 9B: elbow flexor, flexion with a pulse against it",
+            "dynamic_flexion_against_closed_50ms",
+            "dynamic_flexion_reference",
+        ),
+    ] {
+        let (Some(p), Some(q)) = (r.run(run), r.run(reference)) else {
+            continue;
+        };
+        let pair = |col: &str, y: &str, title: &str, deg: bool| Panel {
+            title: title.into(),
+            x_label: "time [s]".into(),
+            y_label: y.into(),
+            series: vec![
+                series(&q.trace, col, "unperturbed", Style::dashed(0), deg),
+                series(&p.trace, col, "perturbed", Style::solid(1), deg),
+            ],
+        };
+        let mut stim = pair(
+            "Elbow_flexor.u_seen",
+            "stimulation, activity [–]",
+            "stimulation u and activity q",
+            false,
+        );
+        stim.series[0].label = "u unperturbed".into();
+        stim.series[1].label = "u perturbed".into();
+        stim.series.push(series(
+            &q.trace,
+            "Elbow_flexor.activation",
+            "q unperturbed",
+            Style::dotted(0),
+            false,
+        ));
+        stim.series.push(series(
+            &p.trace,
+            "Elbow_flexor.activation",
+            "q perturbed",
+            Style::dotted(1),
+            false,
+        ));
+        let panels = [
+            pair("elbow.angle", "elbow angle [°]", "elbow angle", true),
+            stim,
+            pair("Elbow_flexor.F_MTU", "F_MTU [N]", "muscle force", false),
+            pair(
+                "Elbow_flexor.ellipse1.contact_force",
+                "contact force [N]",
+                "contact force (ellipse 1)",
+                false,
+            ),
+            pair(
+                "elbow.constraint_force",
+                "constraint force [N]",
+                "elbow joint constraint force",
+                false,
+            ),
+            pair(
+                "elbow.muscle_torque",
+                "torque [N m]",
+                "active joint torque",
+                false,
+            ),
+        ];
+        line_figure(&dir.join(file), title, &panels, 2)?;
+        written.push(file.into());
+    }
+    Ok(written)
+}
