@@ -32,7 +32,7 @@ fn every_experiment_runs_and_the_unperturbed_feedback_is_exactly_zero() {
     let r = report();
     assert_eq!(
         r.runs.len(),
-        37,
+        45,
         "runs: {:?}",
         r.runs.iter().map(|x| &x.name).collect::<Vec<_>>()
     );
