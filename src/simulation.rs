@@ -170,104 +170,76 @@ impl Simulation {
     /// Sets the stimulation of muscle `i`. Values outside [0, 1] are clamped (paper eq. 1);
     /// returns whether that happened. NaN is refused and nothing changes.
     pub fn set_stimulation(&mut self, i: usize, u: f64) -> Result<bool, ModelError> {
-        if u.is_nan() {
-            return Err(ModelError::input(
-                MUSCLE_NAMES[i % N_MUSCLES],
-                u,
-                "stimulation must not be NaN",
-            ));
-        }
-        let c = u.clamp(0.0, 1.0);
-        self.inputs.stimulation[i] = c;
-        Ok(c != u)
+        let mut trial = self.inputs;
+        trial.stimulation[i] = u;
+        self.set_inputs(&trial)
     }
 
     /// Sets the external torque on joint `j` (0 shoulder, 1 elbow), flexion positive [N m].
     pub fn set_external_torque(&mut self, j: usize, tau: f64) -> Result<(), ModelError> {
-        if !tau.is_finite() {
-            return Err(ModelError::input(
-                JOINT_INPUTS[0][j % 2],
-                tau,
-                "must be finite",
-            ));
-        }
-        self.inputs.external_torque[j] = tau;
-        Ok(())
+        let mut trial = self.inputs;
+        trial.external_torque[j] = tau;
+        self.set_inputs(&trial).map(|_| ())
     }
 
     /// Sets the extra viscous damping on joint `j` [N m s/rad] (may be negative).
     pub fn set_extra_damping(&mut self, j: usize, b: f64) -> Result<(), ModelError> {
-        if !b.is_finite() {
-            return Err(ModelError::input(
-                JOINT_INPUTS[1][j % 2],
-                b,
-                "must be finite",
-            ));
-        }
-        self.inputs.extra_damping[j] = b;
-        Ok(())
+        let mut trial = self.inputs;
+        trial.extra_damping[j] = b;
+        self.set_inputs(&trial).map(|_| ())
     }
 
     /// Sets the extra inertia carried by segment `j` (0 upper arm, 1 forearm) [kg m²]. A
     /// value that would make the total inertia non-positive is refused and nothing changes.
     pub fn set_extra_inertia(&mut self, j: usize, di: f64) -> Result<(), ModelError> {
-        if !di.is_finite() {
-            return Err(ModelError::input(
-                JOINT_INPUTS[2][j % 2],
-                di,
-                "must be finite",
-            ));
-        }
         let mut trial = self.inputs;
         trial.extra_inertia[j] = di;
-        if !self.model.inputs_admissible(&trial) {
-            return Err(ModelError::input(
-                JOINT_INPUTS[2][j % 2],
-                di,
-                "total inertia must stay positive",
-            ));
-        }
-        self.inputs = trial;
-        Ok(())
+        self.set_inputs(&trial).map(|_| ())
     }
 
-    /// Sets all inputs at once, with the checks of the single setters; on error nothing
-    /// changes. Returns whether any stimulation was clamped.
+    /// Sets all inputs at once: stimulations are clamped to [0, 1] (NaN refused), the joint
+    /// inputs must be finite and the total inertia positive. On error nothing changes and
+    /// the error names the input. Returns whether any stimulation was clamped.
     pub fn set_inputs(&mut self, inputs: &Inputs) -> Result<bool, ModelError> {
-        let mut trial = self.clone_inputs_only();
+        let mut next = *inputs;
         let mut clamped = false;
-        for i in 0..N_MUSCLES {
-            clamped |= trial.set_stimulation(i, inputs.stimulation[i])?;
-        }
-        for j in 0..N_JOINTS {
-            trial.set_external_torque(j, inputs.external_torque[j])?;
-            trial.set_extra_damping(j, inputs.extra_damping[j])?;
-        }
-        trial.inputs.extra_inertia = inputs.extra_inertia;
-        for j in 0..N_JOINTS {
-            if !inputs.extra_inertia[j].is_finite() {
+        for (i, u) in next.stimulation.iter_mut().enumerate() {
+            if u.is_nan() {
                 return Err(ModelError::input(
-                    JOINT_INPUTS[2][j],
-                    inputs.extra_inertia[j],
-                    "must be finite",
+                    MUSCLE_NAMES[i],
+                    *u,
+                    "stimulation must not be NaN",
                 ));
             }
+            let c = u.clamp(0.0, 1.0);
+            clamped |= c != *u;
+            *u = c;
         }
-        if !self.model.inputs_admissible(&trial.inputs) {
+        for j in 0..N_JOINTS {
+            let values = [
+                next.external_torque[j],
+                next.extra_damping[j],
+                next.extra_inertia[j],
+            ];
+            for (names, v) in JOINT_INPUTS.iter().zip(values) {
+                if !v.is_finite() {
+                    return Err(ModelError::input(names[j], v, "must be finite"));
+                }
+            }
+        }
+        if !self.model.inputs_admissible(&next) {
+            // name the segment whose inertia changed (the forearm if both or neither did)
+            let upper_only = next.extra_inertia[0] != self.inputs.extra_inertia[0]
+                && next.extra_inertia[1] == self.inputs.extra_inertia[1];
+            let j = if upper_only { 0 } else { 1 };
             return Err(ModelError::input(
-                JOINT_INPUTS[2][1],
-                inputs.extra_inertia[1],
+                JOINT_INPUTS[2][j],
+                next.extra_inertia[j],
                 "total inertia must stay positive",
             ));
         }
-        self.inputs = trial.inputs;
+        self.inputs = next;
         Ok(clamped)
-    }
-
-    fn clone_inputs_only(&self) -> InputsCheck {
-        InputsCheck {
-            inputs: self.inputs,
-        }
     }
 
     /// Advances to `t_end` [s] with the inputs held. On failure the simulation is left as
@@ -322,39 +294,5 @@ impl Simulation {
     /// Elbow flexion angle [rad] (shortcut for the common output).
     pub fn elbow_angle(&self) -> f64 {
         self.x[state::THETA + 1]
-    }
-}
-
-/// The input setters applied to a copy, so `set_inputs` is all-or-nothing.
-struct InputsCheck {
-    inputs: Inputs,
-}
-
-impl InputsCheck {
-    fn set_stimulation(&mut self, i: usize, u: f64) -> Result<bool, ModelError> {
-        if u.is_nan() {
-            return Err(ModelError::input(
-                MUSCLE_NAMES[i],
-                u,
-                "stimulation must not be NaN",
-            ));
-        }
-        let c = u.clamp(0.0, 1.0);
-        self.inputs.stimulation[i] = c;
-        Ok(c != u)
-    }
-    fn set_external_torque(&mut self, j: usize, v: f64) -> Result<(), ModelError> {
-        if !v.is_finite() {
-            return Err(ModelError::input(JOINT_INPUTS[0][j], v, "must be finite"));
-        }
-        self.inputs.external_torque[j] = v;
-        Ok(())
-    }
-    fn set_extra_damping(&mut self, j: usize, v: f64) -> Result<(), ModelError> {
-        if !v.is_finite() {
-            return Err(ModelError::input(JOINT_INPUTS[1][j], v, "must be finite"));
-        }
-        self.inputs.extra_damping[j] = v;
-        Ok(())
     }
 }
