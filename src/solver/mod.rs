@@ -57,7 +57,7 @@ impl Default for Control {
             atol: 1e-9,
             h_max: f64::INFINITY,
             h_min: 1e-14,
-            max_steps: 50_000,
+            max_steps: 20_000,
             method: Method::Auto,
         }
     }
