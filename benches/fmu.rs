@@ -8,7 +8,7 @@
 use arm26::fmi2::vr::*;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;
-use arm26::simulation::{InitialConditions, Simulation};
+use arm26::simulation::Simulation;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
 fn package() -> std::path::PathBuf {
@@ -51,11 +51,7 @@ fn benches(c: &mut Criterion) {
         group.bench_function(label, |b| {
             b.iter(|| {
                 let model = Arm26::new(ArmParams::default()).expect("model");
-                let init = InitialConditions {
-                    angles: reference::initial_angles(),
-                    velocities: [0.0; 2],
-                    stimulation: reference::PHASES[0],
-                };
+                let init = reference::initial_conditions();
                 let mut sim = Simulation::new(model, &init).expect("sim");
                 let mut angle = 0.0;
                 for (k, u) in schedule.iter().enumerate() {

@@ -4,16 +4,12 @@
 
 use arm26::model::{state, Arm26, ArmParams, Inputs};
 use arm26::reference;
-use arm26::simulation::{InitialConditions, Simulation};
+use arm26::simulation::Simulation;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
 fn start() -> Simulation {
     let model = Arm26::new(ArmParams::default()).expect("model");
-    let init = InitialConditions {
-        angles: reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: reference::PHASES[0],
-    };
+    let init = reference::initial_conditions();
     Simulation::new(model, &init).expect("sim")
 }
 

@@ -11,7 +11,7 @@
 
 use arm26::model::{Arm26, ArmParams, MUSCLE_NAMES};
 use arm26::reference;
-use arm26::simulation::{InitialConditions, Simulation};
+use arm26::simulation::Simulation;
 use std::fmt::Write as _;
 
 fn main() {
@@ -47,11 +47,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let model = Arm26::new(ArmParams::default())?;
-    let init = InitialConditions {
-        angles: reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: reference::PHASES[0],
-    };
+    let init = reference::initial_conditions();
     let mut sim = Simulation::new(model, &init)?;
     let mut csv = String::from("time,elbow.angle,elbow.velocity,elbow.muscle_torque");
     for m in MUSCLE_NAMES {

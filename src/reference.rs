@@ -16,6 +16,7 @@
 //! by hand (not the paper's optimised ones) so that the arm moves about 30°.
 
 use crate::model::{N_JOINTS, N_MUSCLES};
+use crate::simulation::InitialConditions;
 
 /// Switching times of the stimulation [s].
 pub const SWITCH_TIMES: [f64; 3] = [0.1, 0.2, 0.7];
@@ -44,4 +45,14 @@ pub fn initial_angles() -> [f64; N_JOINTS] {
 pub fn stimulation(t: f64) -> [f64; N_MUSCLES] {
     let phase = SWITCH_TIMES.iter().filter(|&&s| t >= s).count();
     PHASES[phase]
+}
+
+/// Where the reference flexion starts: at rest at the initial angles with the hold phase's
+/// stimulation.
+pub fn initial_conditions() -> InitialConditions {
+    InitialConditions {
+        angles: initial_angles(),
+        velocities: [0.0; N_JOINTS],
+        stimulation: PHASES[0],
+    }
 }

@@ -97,11 +97,7 @@ fn the_c_example_runs_the_reference_flexion_under_the_sanitizers() {
     let last = &rows[999];
     // the same run natively: the angle agrees to the last bit (printed with 17 digits)
     let model = arm26::model::Arm26::new(arm26::model::ArmParams::default()).expect("model");
-    let init = arm26::simulation::InitialConditions {
-        angles: arm26::reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: arm26::reference::PHASES[0],
-    };
+    let init = arm26::reference::initial_conditions();
     let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
     for k in 0..1000 {
         for (i, u) in arm26::reference::stimulation(k as f64 * 1e-3)

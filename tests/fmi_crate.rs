@@ -60,11 +60,7 @@ fn the_fmi_crate_imports_the_fmu_and_reproduces_the_native_run() {
     }
     Common::terminate(&mut inst).expect("terminate");
     let model = arm26::model::Arm26::new(arm26::model::ArmParams::default()).expect("model");
-    let init = arm26::simulation::InitialConditions {
-        angles: arm26::reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: arm26::reference::PHASES[0],
-    };
+    let init = arm26::reference::initial_conditions();
     let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
     for (k, got) in via.iter().enumerate() {
         let t = k as f64 * 1e-3;

@@ -8,7 +8,7 @@ use arm26::fmi2::vr::*;
 use arm26::master::Instance;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;
-use arm26::simulation::{InitialConditions, Simulation};
+use arm26::simulation::Simulation;
 
 /// The reference flexion with a 1 ms communication step, optionally with an elbow torque
 /// impulse; returns the elbow angle and the flexor force after every step.
@@ -164,11 +164,7 @@ fn the_fmu_reproduces_the_native_simulation_exactly() {
     let mut i = common::ready(&fmu, "vs-native");
     let via_fmu = flexion(&mut i, 0, 1000, 5.0);
     let model = Arm26::new(ArmParams::default()).expect("model");
-    let init = InitialConditions {
-        angles: reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: reference::PHASES[0],
-    };
+    let init = reference::initial_conditions();
     let mut sim = Simulation::new(model, &init).expect("sim");
     let mut native = Vec::new();
     for k in 0..1000 {

@@ -2,16 +2,12 @@
 
 use arm26::model::{Arm26, ArmParams, N_MUSCLES};
 use arm26::reference;
-use arm26::simulation::{InitialConditions, Simulation};
+use arm26::simulation::Simulation;
 use arm26::solver::{Control, Method};
 
 fn start(params: ArmParams, control: Control) -> Simulation {
     let model = Arm26::new(params).expect("valid parameters");
-    let init = InitialConditions {
-        angles: reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: reference::PHASES[0],
-    };
+    let init = reference::initial_conditions();
     let mut sim = Simulation::new(model, &init).expect("initial state");
     sim.set_control(control).expect("control");
     sim

@@ -29,11 +29,7 @@ static GLOBAL: Counting = Counting;
 
 fn sim() -> Simulation {
     let model = Arm26::new(ArmParams::default()).expect("model");
-    let init = InitialConditions {
-        angles: reference::initial_angles(),
-        velocities: [0.0; 2],
-        stimulation: reference::PHASES[0],
-    };
+    let init = reference::initial_conditions();
     Simulation::new(model, &init).expect("sim")
 }
 

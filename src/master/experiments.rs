@@ -237,6 +237,15 @@ impl Ctx<'_> {
         }
     }
 
+    fn joint_pd(&self) -> JointPd {
+        let f = &self.p.torque_feedback;
+        JointPd {
+            kp: f.kp,
+            kd: f.kd,
+            delay: f.delay,
+        }
+    }
+
     fn gains(&self, delay: f64) -> ReflexGains {
         ReflexGains {
             kp: self.p.reflex.kp,
@@ -347,19 +356,8 @@ fn run_static(
     let p = ctx.p;
     let base = criteria::evaluate(&reference.trace, sign);
     // torque-driven reference: the recorded net muscle torque, muscles off
-    let drive = |fb: Option<JointPd>| {
-        Arc::new(TorqueDrive {
-            torque: reference.grid_torque.clone(),
-            angle: reference.grid_angle.clone(),
-            velocity: reference.grid_velocity.clone(),
-            feedback: fb,
-        })
-    };
-    let pd = JointPd {
-        kp: p.torque_feedback.kp,
-        kd: p.torque_feedback.kd,
-        delay: p.torque_feedback.delay,
-    };
+    let drive = |fb: Option<JointPd>| torque_drive(reference, fb);
+    let pd = ctx.joint_pd();
     let mut torque_base = ctx.spec("torque_reference", &p.flexion, open);
     torque_base.open_loop = None;
     torque_base.torque_drive = Some(drive(None));
@@ -489,15 +487,10 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
             })
             .fold(0.0f64, f64::max)
     };
-    let (s50, s25) = (share("closed_50ms"), share("closed_25ms"));
-    f.push((
-        "static: feedback share below 34 % (50 ms) and 16 % (25 ms)".into(),
-        s50 < 0.34 && s25 < 0.16,
-        format!(
-            "peak share {:.1} % (50 ms), {:.1} % (25 ms)",
-            100.0 * s50,
-            100.0 * s25
-        ),
+    f.push(share_finding(
+        "static",
+        share("closed_50ms"),
+        share("closed_25ms"),
     ));
     f.push(forces_finding(
         report,
@@ -506,6 +499,29 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
         "inertia_plus",
     ));
     report.findings.extend(f);
+}
+
+/// The paper's bound on the feedback share: below 34 % (50 ms) and 16 % (25 ms).
+fn share_finding(kind: &str, s50: f64, s25: f64) -> (String, bool, String) {
+    (
+        format!("{kind}: feedback share below 34 % (50 ms) and 16 % (25 ms)"),
+        s50 < 0.34 && s25 < 0.16,
+        format!(
+            "peak share {:.1} % (50 ms), {:.1} % (25 ms)",
+            100.0 * s50,
+            100.0 * s25
+        ),
+    )
+}
+
+/// The torque-driven model's drive: the reference run's muscle torque and trajectory.
+fn torque_drive(r: &RunResult, feedback: Option<JointPd>) -> Arc<TorqueDrive> {
+    Arc::new(TorqueDrive {
+        torque: r.grid_torque.clone(),
+        angle: r.grid_angle.clone(),
+        velocity: r.grid_velocity.clone(),
+        feedback,
+    })
 }
 
 /// The largest rise of each force over the reference run, at the reference's times [N]:
@@ -608,19 +624,8 @@ fn run_dynamic(
             .unwrap_or(0);
         let onset = (r.trace.time[k] / p.dt).round() * p.dt;
         let lam = Arc::new(r.spindle.clone());
-        let pd = JointPd {
-            kp: p.torque_feedback.kp,
-            kd: p.torque_feedback.kd,
-            delay: p.torque_feedback.delay,
-        };
-        let drive = |fb: Option<JointPd>| {
-            Arc::new(TorqueDrive {
-                torque: r.grid_torque.clone(),
-                angle: r.grid_angle.clone(),
-                velocity: r.grid_velocity.clone(),
-                feedback: fb,
-            })
-        };
+        let pd = ctx.joint_pd();
+        let drive = |fb: Option<JointPd>| torque_drive(&r, fb);
         for (dir, torque) in [
             ("with", sign * p.impulse_torque),
             ("against", -sign * p.impulse_torque),
@@ -707,15 +712,10 @@ fn run_dynamic(
             .map(|r| r.4)
             .fold(0.0f64, f64::max)
     };
-    let (s50, s25) = (share("closed_50ms"), share("closed_25ms"));
-    f.push((
-        "dynamic: feedback share below 34 % (50 ms) and 16 % (25 ms)".into(),
-        s50 < 0.34 && s25 < 0.16,
-        format!(
-            "peak share {:.1} % (50 ms), {:.1} % (25 ms)",
-            100.0 * s50,
-            100.0 * s25
-        ),
+    f.push(share_finding(
+        "dynamic",
+        share("closed_50ms"),
+        share("closed_25ms"),
     ));
     f.push(forces_finding(
         report,
