@@ -165,3 +165,29 @@ fn the_same_experiment_through_the_fmu_and_through_simulation_agrees() {
         }
     }
 }
+
+#[test]
+fn table1_is_zero_when_the_targets_are_the_model_itself() {
+    use arm26::master::targets::{Targets, CASES};
+    let r = report();
+    let mut csv = String::from("case,dv0_mean,dv0_sd,dd_mean,dd_sd,provenance\n");
+    for c in CASES {
+        let d = r
+            .static_deltas
+            .iter()
+            .find(|d| d.0 == c && d.1 == "closed_50ms")
+            .expect("delta");
+        // damping_minus runs away (no dysmetria): give it finite stand-ins
+        let (dv, dd) = (d.2, if d.3.is_finite() { d.3 } else { 0.0 });
+        csv.push_str(&format!(
+            "{c},{dv},1.0,{dd},1.0,the model's own closed-loop deltas\n"
+        ));
+    }
+    let t = Targets::parse(&csv, "twin").expect("targets");
+    let table = arm26::master::report::table1(r, &t);
+    assert!(
+        table.contains("| inertia_plus | 0.00 |") && table.contains("| damping_plus | 0.00 |"),
+        "{table}"
+    );
+    assert!(table.contains("| sum of all cases |"));
+}

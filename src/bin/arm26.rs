@@ -30,6 +30,10 @@ struct Common {
     /// Output directory for CSVs, the summary and the figures.
     #[arg(long, default_value = "target/arm26")]
     out: PathBuf,
+    /// Experimental targets (CSV: case,dv0_mean,dv0_sd,dd_mean,dd_sd,provenance) for the
+    /// paper's eq. 5 and Table 1; without them Table 1 is not computed.
+    #[arg(long)]
+    targets: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -102,6 +106,11 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
         ));
     }
     let start = std::time::Instant::now();
+    let targets = common
+        .targets
+        .as_deref()
+        .map(arm26::master::targets::Targets::load)
+        .transpose()?;
     let (fmu, params) = load(common)?;
     let bar = indicatif::ProgressBar::new_spinner();
     bar.set_style(
@@ -118,6 +127,13 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     report::write(&rep, &common.out)?;
     write_figures(&rep, &common.out)?;
     print!("{}", report::summary_terminal(&rep));
+    if let Some(t) = &targets {
+        let table = report::table1(&rep, t);
+        let path = common.out.join("table1.md");
+        std::fs::write(&path, &table)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        print!("\n{table}");
+    }
     let simulated: f64 = rep
         .runs
         .iter()

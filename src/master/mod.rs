@@ -13,6 +13,7 @@ pub mod log;
 pub mod paper_figures;
 pub mod params;
 pub mod report;
+pub mod targets;
 pub mod trace;
 
 pub use importer::{Fmu, ImportError, Instance, Instantiate, Success};

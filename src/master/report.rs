@@ -3,6 +3,7 @@
 //! quotients and the findings.
 
 use super::experiments::Report;
+use super::targets::{Targets, CASES};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -32,7 +33,7 @@ pub fn summary_markdown(r: &Report) -> String {
         for (c, v, dv, dd) in &r.static_deltas {
             let _ = writeln!(s, "| {c} | {v} | {dv:+.3} | {dd:+.3} |");
         }
-        s.push_str("\nThe paper's Table 1 (eq. 5 per case) needs the experimental means and SDs of Bhanpuri 2014, which are not available; `arm26 calibrate --targets FILE` (issue 5) will compute it.\n");
+        s.push_str("\nThe paper's Table 1 (eq. 5 per case) needs the experimental means and SDs of Bhanpuri 2014, which are not available here: pass them with `--targets FILE` (format in src/master/targets.rs).\n");
     }
     if !r.quotients.is_empty() {
         s.push_str("\n## Torque pulses (Kalveram 2005): velocity quotient θ̇(t_p)/θ̇(t_p + Δt)\n\n| case | variant | Δt = 37.5 ms | Δt = 100 ms |\n|---|---|---|---|\n");
@@ -56,6 +57,29 @@ pub fn summary_markdown(r: &Report) -> String {
             c.peak_constraint_force
         );
     }
+    s
+}
+
+/// The paper's Table 1: eq. 5 per static case, closed loop (50 ms) and open loop, and the
+/// sum; NaN where a run is missing.
+pub fn table1(r: &Report, t: &Targets) -> String {
+    let cost = |case: &str, variant: &str, k: usize| {
+        r.static_deltas
+            .iter()
+            .find(|d| d.0 == case && d.1 == variant)
+            .map_or(f64::NAN, |d| t.0[k].cost(d.2, d.3))
+    };
+    let mut s = String::from("## Table 1: eq. 5 per case (targets: ");
+    s.push_str(&t.0[0].provenance);
+    s.push_str(")\n\n| case | closed loop (50 ms) | open loop |\n|---|---|---|\n");
+    let (mut sc, mut so) = (0.0, 0.0);
+    for (k, case) in CASES.iter().enumerate() {
+        let (c, o) = (cost(case, "closed_50ms", k), cost(case, "open", k));
+        sc += c;
+        so += o;
+        let _ = writeln!(s, "| {case} | {c:.2} | {o:.2} |");
+    }
+    let _ = writeln!(s, "| sum of all cases | {sc:.2} | {so:.2} |");
     s
 }
 
