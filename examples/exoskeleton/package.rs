@@ -9,7 +9,6 @@
 #[allow(dead_code)]
 pub mod description;
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// File name of the cdylib cargo builds for the `exo_fmu` example (linux).
@@ -31,28 +30,14 @@ pub fn package(so: &Path, out: &Path) -> Result<String, String> {
             so.display()
         )
     })?;
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    let file =
-        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
     let xml = description::model_description_xml();
     let so_entry = format!("binaries/linux64/{}.so", description::MODEL_IDENTIFIER);
-    let entries: [(&str, &[u8]); 2] = [
-        ("modelDescription.xml", xml.as_bytes()),
-        (&so_entry, &binary),
-    ];
-    for (name, data) in entries {
-        zip.start_file(name, opts)
-            .map_err(|e| format!("{}: zip {name}: {e}", out.display()))?;
-        zip.write_all(data)
-            .map_err(|e| format!("{}: zip {name}: {e}", out.display()))?;
-    }
-    zip.finish()
-        .map_err(|e| format!("{}: zip: {e}", out.display()))?;
+    arm26::fmi2::package::write_archive(
+        out,
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            (&so_entry, &binary),
+        ],
+    )?;
     Ok(description::guid())
 }

@@ -21,6 +21,29 @@ pub fn find_library(exe: &Path) -> PathBuf {
         .unwrap_or_else(|| candidates[0].clone())
 }
 
+/// Writes the archive `out` (creating its directory) with `entries` (name, bytes), deflated,
+/// forward slashes as given: the one writer behind every `.fmu` this repository builds.
+pub fn write_archive(out: &Path, entries: &[(&str, &[u8])]) -> Result<(), String> {
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    let file =
+        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for (name, data) in entries {
+        zip.start_file(*name, opts)
+            .map_err(|e| format!("{}: {name}: {e}", out.display()))?;
+        zip.write_all(data)
+            .map_err(|e| format!("{}: {name}: {e}", out.display()))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(())
+}
+
 /// Packages the library at `lib` into the FMU `out`.
 pub fn write_fmu(lib: &Path, out: &Path) -> Result<(), String> {
     let so = std::fs::read(lib).map_err(|e| {
@@ -31,27 +54,12 @@ pub fn write_fmu(lib: &Path, out: &Path) -> Result<(), String> {
     })?;
     let xml = super::model_description_xml();
     let html = super::documentation::index_html();
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    let file =
-        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(&str, &[u8]); 3] = [
-        ("modelDescription.xml", xml.as_bytes()),
-        ("binaries/linux64/Arm26.so", &so),
-        ("documentation/index.html", html.as_bytes()),
-    ];
-    for (name, data) in entries {
-        zip.start_file(name, opts)
-            .map_err(|e| format!("{}: {name}: {e}", out.display()))?;
-        zip.write_all(data)
-            .map_err(|e| format!("{}: {name}: {e}", out.display()))?;
-    }
-    zip.finish()
-        .map_err(|e| format!("{}: {e}", out.display()))?;
-    Ok(())
+    write_archive(
+        out,
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            ("binaries/linux64/Arm26.so", &so),
+            ("documentation/index.html", html.as_bytes()),
+        ],
+    )
 }
