@@ -8,6 +8,8 @@
 //!
 //! - [`model`]: pure physics (equations, parameters, derived quantities).
 //! - [`simulation`]: the plant as one value that steps in time.
+//! - [`optim`]: derivative-free optimisers of the calibration (Bayesian optimisation,
+//!   generalised pattern search).
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 // NaN-aware checks read `!(x > 0.0)` on purpose; index loops mirror the equations.
@@ -17,6 +19,7 @@ pub mod control;
 pub mod fmi2;
 pub mod master;
 pub mod model;
+pub mod optim;
 pub mod reference;
 pub mod simulation;
 pub mod solver;

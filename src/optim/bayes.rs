@@ -1,0 +1,899 @@
+//! Bayesian optimisation with a Gaussian-process surrogate and expected improvement, after
+//! Brochu, Cora & de Freitas (2010), "A tutorial on Bayesian optimization of expensive
+//! cost functions, with application to active user modeling and hierarchical reinforcement
+//! learning" (arXiv:1012.2599), §2; EI as Jones, Schonlau & Welch (1998).
+//!
+//! Design (all deterministic given [`BayesOptions::seed`]):
+//! - Inputs scaled to the unit box. Initial design: the caller's start points
+//!   ([`BayesOptions::start`]) first, then a maximin Latin hypercube of
+//!   [`BayesOptions::initial`] points (0: `2d + 2`, clamped to 4 … 10).
+//! - Outputs: failed points (non-finite values) get the worst finite value seen so far in
+//!   the model (the history keeps the value returned); points evaluated before any finite
+//!   value are left out of the model until one exists. With
+//!   [`BayesOptions::log_transform`] the model is of `ln(f − c)`, `c = 0` when every value
+//!   is positive, else `c = min f − 1e-9·(range of f)` (costs spanning decades, a narrow
+//!   valley). The modelled values are standardised (zero mean, unit variance).
+//! - Surrogate: [`super::gp`], Matérn-5/2 ARD, σf² profiled, length scales and noise ratio
+//!   by maximum marginal likelihood (multi-start pattern search in log space, warm-started
+//!   from the previous iteration), refitted after every evaluation.
+//! - Acquisition: expected improvement over the best value seen with margin
+//!   [`BayesOptions::xi`] (Brochu's ξ, 0.01 by default), both ξ and EI in units of the
+//!   modelled quantity: of `f`, or of `ln f` with the log transform, where ξ = 0.01 asks
+//!   for a 1 % improvement (ξ in units of the data's standard deviation, as first tried,
+//!   asks for far too much on a cost like Branin's and stops the search short). Closed
+//!   form, stable in the far tail ([`expected_improvement`]). It is
+//!   maximised over [`BayesOptions::candidates`] points, half from a randomly shifted
+//!   low-discrepancy sequence over the box, half Gaussian perturbations (scales
+//!   log-uniform in 0.001 … 0.2 of the box) around the three best points; the
+//!   [`BayesOptions::refine`] best candidates are then refined by pattern search on EI.
+//! - Duplicates: a candidate closer than [`BayesOptions::min_distance`] (unit-box
+//!   Euclidean) to an evaluated point is discarded, a start point too close to an earlier
+//!   one is skipped; if every candidate is discarded the most isolated of a few hundred
+//!   random points is taken. Ill-conditioning: the Cholesky jitter of [`super::gp`].
+//! - Exploitation: every [`BayesOptions::exploit_every`]-th iteration (default 5) the
+//!   minimiser of the posterior mean is evaluated instead (same candidate search; skipped
+//!   for EI when it lies within 1e-4 of an evaluated point). Pure EI locates the basin but
+//!   polishes slowly; measured on Branin (40 evaluations), the tracking-like cost of the
+//!   tests (60) and Rosenbrock + 1e-4 (80), seeds 1–4: final error 2e-4 … 8e-4, 9e-6 …
+//!   1.4e-5 (relative) and 1e-4 … 2e-4 with pure EI; 5e-7 … 1e-5, 1e-7 … 4e-6 and
+//!   1e-5 … 2e-4 with every fifth step greedy.
+//! - The log transform is an option, not the default: on those three smooth costs the
+//!   model of `ln f` is worse than the model of `f` (Branin 1e-5 … 2e-2, tracking 9e-5 …
+//!   3e-2, Rosenbrock 5e-5 … 0.1, same budgets): `ln` turns a smooth bowl with a small
+//!   minimum into a sharp crease that the stationary kernel fits only with short length
+//!   scales. It may still help a cost whose failures or blow-ups give huge values.
+//! - Stop: after [`BayesOptions::max_evals`] evaluations, or when the largest EI stayed
+//!   below [`BayesOptions::ei_tol`] (units of the modelled quantity) for
+//!   [`BayesOptions::ei_patience`] consecutive iterations (the point is still evaluated
+//!   while the patience lasts).
+//! - Errors: bad bounds/options/start points before any evaluation, a callback error at
+//!   once (see [`super::OptimError`]).
+
+use super::gp::{fit_ml, Gp, GpHyper, HyperSearch};
+use super::pattern::{pattern_search, PatternOptions};
+use super::rng::{distance2, latin_hypercube, RSequence, SplitMix64};
+use super::{best_finite, from_unit, to_unit, validate_bounds, validate_point};
+use super::{OptimError, OptimResult};
+use std::convert::Infallible;
+
+/// Options of [`bayes_minimize`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct BayesOptions {
+    /// Points of the initial Latin hypercube (0: `2d + 2` clamped to 4 … 10).
+    pub initial: usize,
+    /// Budget of evaluations, start points and initial design included (default 60).
+    pub max_evals: usize,
+    /// Seed of every random choice (design, candidates, hyperparameter starts).
+    pub seed: u64,
+    /// Exploration margin ξ of the expected improvement, in units of the modelled
+    /// quantity (`f`, or `ln f` with `log_transform`; default 0.01).
+    pub xi: f64,
+    /// Model `ln(f − c)` instead of `f` (see the module documentation; default false).
+    pub log_transform: bool,
+    /// Points known to the caller, evaluated first (projected into the box).
+    pub start: Vec<Vec<f64>>,
+    /// EI below this (units of the modelled quantity) counts as "nothing left to gain"
+    /// (default 1e-10).
+    pub ei_tol: f64,
+    /// Consecutive iterations with EI below `ei_tol` before stopping (default 3).
+    pub ei_patience: usize,
+    /// Random candidates per acquisition search (default 2000).
+    pub candidates: usize,
+    /// Every `exploit_every`-th iteration evaluates the minimiser of the posterior mean
+    /// instead of the EI maximiser (0: never; default 5).
+    pub exploit_every: usize,
+    /// Best candidates refined by pattern search on EI (default 4).
+    pub refine: usize,
+    /// Smallest distance (unit box) of a new point to the evaluated ones (default 1e-6).
+    pub min_distance: f64,
+    /// Box and effort of the hyperparameter fit.
+    pub hyper: HyperSearch,
+}
+
+impl Default for BayesOptions {
+    fn default() -> Self {
+        BayesOptions {
+            initial: 0,
+            max_evals: 60,
+            seed: 0x5EED_0A12_6000_0005,
+            xi: 0.01,
+            log_transform: false,
+            start: Vec::new(),
+            ei_tol: 1e-10,
+            ei_patience: 3,
+            candidates: 2000,
+            refine: 4,
+            exploit_every: 5,
+            min_distance: 1e-6,
+            hyper: HyperSearch::default(),
+        }
+    }
+}
+
+impl BayesOptions {
+    fn validate(&self) -> Result<(), String> {
+        if self.max_evals == 0 {
+            return Err("max_evals must be at least 1".into());
+        }
+        if !(self.xi >= 0.0 && self.xi.is_finite()) {
+            return Err(format!("xi {} must be finite and ≥ 0", self.xi));
+        }
+        if !(self.ei_tol >= 0.0 && self.ei_tol.is_finite()) {
+            return Err(format!("ei_tol {} must be finite and ≥ 0", self.ei_tol));
+        }
+        if !(self.min_distance >= 0.0 && self.min_distance < 1.0) {
+            return Err(format!(
+                "min_distance {} must be in [0, 1)",
+                self.min_distance
+            ));
+        }
+        if self.candidates == 0 {
+            return Err("candidates must be at least 1".into());
+        }
+        let (ll, lh) = self.hyper.length_scale;
+        let (gl, gh) = self.hyper.noise_ratio;
+        if !(ll > 0.0 && ll < lh && lh.is_finite() && gl > 0.0 && gl < gh && gh.is_finite()) {
+            return Err(format!(
+                "hyperparameter bounds: length scale {:?}, noise ratio {:?} must be positive, finite, increasing",
+                self.hyper.length_scale, self.hyper.noise_ratio
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Standard normal density.
+fn norm_pdf(u: f64) -> f64 {
+    (-0.5 * u * u).exp() / (2.0 * std::f64::consts::PI).sqrt()
+}
+
+/// Mills ratio R(t) = Φ(−t)/φ(t) for t ≥ 3, by its continued fraction
+/// `1/(t + 1/(t + 2/(t + 3/(t + …))))` evaluated backwards (full precision for t ≥ 3).
+fn mills(t: f64) -> f64 {
+    let mut c = t;
+    for k in (1..=120).rev() {
+        c = t + k as f64 / c;
+    }
+    1.0 / c
+}
+
+/// Standard normal distribution function Φ(u), to about 1e-15 relative.
+pub fn norm_cdf(u: f64) -> f64 {
+    if u.is_nan() {
+        return f64::NAN;
+    }
+    if u < -3.0 {
+        norm_pdf(u) * mills(-u)
+    } else if u > 3.0 {
+        1.0 - norm_pdf(u) * mills(u)
+    } else {
+        // Φ(u) = ½ + φ(u) Σ u^(2k+1)/(2k+1)!!, all terms of one sign.
+        let (mut term, mut sum) = (u, u);
+        let u2 = u * u;
+        for k in 1..200 {
+            term *= u2 / (2 * k + 1) as f64;
+            sum += term;
+            if term.abs() < 1e-17 * sum.abs() {
+                break;
+            }
+        }
+        0.5 + norm_pdf(u) * sum
+    }
+}
+
+/// Expected improvement of a normal prediction `N(mean, sigma²)` below `best` with margin
+/// `xi`: `E[max(best − xi − Y, 0)] = σ (u Φ(u) + φ(u))`, `u = (best − xi − mean)/σ`.
+/// For σ → 0 (≤ 1e-300 or not finite) it is `max(best − xi − mean, 0)`. Far in the lower
+/// tail (u < −3) `u Φ(u) + φ(u) = φ(u)(1 − t R(t))`, t = −u, with the Mills ratio R, so
+/// tiny improvements stay positive instead of cancelling to 0.
+pub fn expected_improvement(mean: f64, sigma: f64, best: f64, xi: f64) -> f64 {
+    let imp = best - xi - mean;
+    if !imp.is_finite() {
+        return 0.0;
+    }
+    if !(sigma > 1e-300) || !sigma.is_finite() {
+        return imp.max(0.0);
+    }
+    let u = imp / sigma;
+    let h = if u < -3.0 {
+        let t = -u;
+        norm_pdf(t) * (1.0 - t * mills(t))
+    } else {
+        u * norm_cdf(u) + norm_pdf(u)
+    };
+    (sigma * h).max(0.0)
+}
+
+/// The model's view of the data: transformed, failed points filled, standardised.
+/// Also returns the standard deviation used (1 when the values are all equal).
+fn model_values(raw: &[f64], log_transform: bool) -> Option<(Vec<f64>, f64)> {
+    let finite: Vec<f64> = raw.iter().copied().filter(|v| v.is_finite()).collect();
+    let lo = finite.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if finite.is_empty() {
+        return None;
+    }
+    let filled = raw.iter().map(|&v| if v.is_finite() { v } else { hi });
+    let z: Vec<f64> = if log_transform {
+        let c = if lo > 0.0 {
+            0.0
+        } else {
+            let span = hi - lo;
+            lo - if span > 0.0 { 1e-9 * span } else { 1.0 }
+        };
+        filled.map(|v| (v - c).ln()).collect()
+    } else {
+        filled.collect()
+    };
+    let n = z.len() as f64;
+    let mean = z.iter().sum::<f64>() / n;
+    let var = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
+    let sd = if var > 0.0 && var.is_finite() {
+        var.sqrt()
+    } else {
+        1.0
+    };
+    let out: Vec<f64> = z.iter().map(|v| (v - mean) / sd).collect();
+    out.iter().all(|v| v.is_finite()).then_some((out, sd))
+}
+
+fn too_close(u: &[f64], data: &[Vec<f64>], tol2: f64) -> bool {
+    data.iter().any(|p| distance2(p, u) < tol2)
+}
+
+/// The most isolated of 256 random points (fallback when nothing else is usable).
+fn isolated_point(data: &[Vec<f64>], d: usize, rng: &mut SplitMix64) -> Vec<f64> {
+    let mut best = rng.unit_point(d);
+    let mut best_dist = f64::NEG_INFINITY;
+    for _ in 0..256 {
+        let p = rng.unit_point(d);
+        let m = data
+            .iter()
+            .map(|q| distance2(q, &p))
+            .fold(f64::INFINITY, f64::min);
+        if m > best_dist {
+            best_dist = m;
+            best = p;
+        }
+    }
+    best
+}
+
+/// Maximises EI over the unit box; returns the point and its EI, both in standardised
+/// units (`xi` too).
+fn maximise_ei(
+    gp: &Gp,
+    data: &[Vec<f64>],
+    z: &[f64],
+    xi: f64,
+    exploit: bool,
+    opts: &BayesOptions,
+    rng: &mut SplitMix64,
+) -> Option<(Vec<f64>, f64)> {
+    let d = data[0].len();
+    let best = z.iter().copied().fold(f64::INFINITY, f64::min);
+    let tol = if exploit {
+        opts.min_distance.max(1e-4)
+    } else {
+        opts.min_distance
+    };
+    let tol2 = tol * tol;
+    let ei = |u: &[f64]| {
+        let (m, v) = gp.predict(u);
+        if exploit {
+            -m
+        } else {
+            expected_improvement(m, v.sqrt(), best, xi)
+        }
+    };
+    // The three best points as centres of the local candidates.
+    let mut order: Vec<usize> = (0..z.len()).collect();
+    order.sort_by(|&a, &b| z[a].total_cmp(&z[b]));
+    let centres: Vec<&Vec<f64>> = order.iter().take(3).map(|&i| &data[i]).collect();
+
+    let n_global = opts.candidates.div_ceil(2);
+    let mut seq = RSequence::new(d, rng);
+    let mut scored: Vec<(f64, Vec<f64>)> = Vec::with_capacity(opts.candidates);
+    for k in 0..opts.candidates {
+        let u = if k < n_global {
+            seq.next_point()
+        } else {
+            // Half of the local candidates around the best point, the rest around the others.
+            let c = if rng.uniform() < 0.5 {
+                centres[0]
+            } else {
+                centres[rng.below(centres.len())]
+            };
+            let scale = (1e-3f64.ln() + rng.uniform() * (0.2f64 / 1e-3).ln()).exp();
+            c.iter()
+                .map(|&v| (v + scale * rng.normal()).clamp(0.0, 1.0))
+                .collect()
+        };
+        if too_close(&u, data, tol2) {
+            continue;
+        }
+        scored.push((ei(&u), u));
+    }
+    scored.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // Refine the best few distinct candidates.
+    let mut seeds: Vec<&(f64, Vec<f64>)> = Vec::new();
+    for c in &scored {
+        if seeds.len() >= opts.refine {
+            break;
+        }
+        if seeds.iter().all(|s| distance2(&s.1, &c.1) > 1e-4) {
+            seeds.push(c);
+        }
+    }
+    let mut best_pt: Option<(Vec<f64>, f64)> = scored.first().map(|(e, u)| (u.clone(), *e));
+    let unit = vec![(0.0, 1.0); d];
+    let popts = PatternOptions {
+        initial_mesh: 0.02,
+        min_mesh: 1e-6,
+        max_evals: 100,
+        ..Default::default()
+    };
+    for (_, u0) in seeds {
+        let cost = |u: &[f64]| -> Result<f64, Infallible> {
+            Ok(if too_close(u, data, tol2) {
+                f64::NAN
+            } else {
+                -ei(u)
+            })
+        };
+        if let Ok(r) = pattern_search(cost, u0, &unit, &popts) {
+            let e = -r.f;
+            if best_pt.as_ref().map_or(true, |b| e > b.1) {
+                best_pt = Some((r.x, e));
+            }
+        }
+    }
+    best_pt
+}
+
+/// Minimises `f` over the box `bounds` by Bayesian optimisation (see the module
+/// documentation for the algorithm and every design choice).
+///
+/// Returns the best point evaluated. Errors: [`OptimError::InvalidBounds`] (empty,
+/// non-finite, lower ≥ upper) and [`OptimError::InvalidArgument`] (bad options or start
+/// points) before any evaluation; [`OptimError::Callback`] as soon as `f` fails;
+/// [`OptimError::NoFiniteValue`] when `f` never returned a finite value.
+pub fn bayes_minimize<E>(
+    mut f: impl FnMut(&[f64]) -> Result<f64, E>,
+    bounds: &[(f64, f64)],
+    opts: &BayesOptions,
+) -> Result<OptimResult, OptimError<E>> {
+    validate_bounds(bounds).map_err(OptimError::InvalidBounds)?;
+    opts.validate().map_err(OptimError::InvalidArgument)?;
+    let starts = opts
+        .start
+        .iter()
+        .enumerate()
+        .map(|(i, s)| validate_point(&format!("start point {i}"), s, bounds))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(OptimError::InvalidArgument)?;
+    let d = bounds.len();
+    let mut rng = SplitMix64::new(opts.seed);
+    let tol2 = opts.min_distance * opts.min_distance;
+
+    let mut units: Vec<Vec<f64>> = Vec::new();
+    let mut history: Vec<(Vec<f64>, f64)> = Vec::new();
+    let mut evaluate = |x: Vec<f64>,
+                        u: Vec<f64>,
+                        units: &mut Vec<Vec<f64>>,
+                        history: &mut Vec<(Vec<f64>, f64)>|
+     -> Result<(), OptimError<E>> {
+        let v = f(&x).map_err(OptimError::Callback)?;
+        units.push(u);
+        history.push((x, v));
+        Ok(())
+    };
+
+    // Initial design: the caller's points, then the Latin hypercube.
+    let n0 = if opts.initial == 0 {
+        (2 * d + 2).clamp(4, 10)
+    } else {
+        opts.initial
+    };
+    for x in starts {
+        if history.len() >= opts.max_evals {
+            break;
+        }
+        let u = to_unit(&x, bounds);
+        if !too_close(&u, &units, tol2) {
+            evaluate(x, u, &mut units, &mut history)?;
+        }
+    }
+    for u in latin_hypercube(n0, d, 20, &mut rng) {
+        if history.len() >= opts.max_evals {
+            break;
+        }
+        if !too_close(&u, &units, tol2) {
+            evaluate(from_unit(&u, bounds), u, &mut units, &mut history)?;
+        }
+    }
+
+    let mut low_ei = 0usize;
+    let mut last_ei = f64::NAN;
+    let mut warm: Option<GpHyper> = None;
+    let mut stop = format!("max_evals {} reached", opts.max_evals);
+    let mut iteration = 0usize;
+    while history.len() < opts.max_evals {
+        iteration += 1;
+        let exploit = opts.exploit_every > 0 && iteration % opts.exploit_every == 0;
+        let raw: Vec<f64> = history.iter().map(|h| h.1).collect();
+        // Model only the points from the first finite value on (earlier failures have no
+        // value to stand in for them yet); with none, explore.
+        let first = raw.iter().position(|v| v.is_finite());
+        let modelled = first
+            .and_then(|i| model_values(&raw[i..], opts.log_transform).map(|(z, sd)| (i, z, sd)));
+        let next = modelled.and_then(|(i, z, sd)| {
+            let data = &units[i..];
+            let gp = fit_ml(data, &z, &opts.hyper, warm.as_ref(), &mut rng).ok()?;
+            warm = Some(gp.hyper().clone());
+            let greedy = if exploit {
+                maximise_ei(&gp, data, &z, 0.0, true, opts, &mut rng)
+            } else {
+                None
+            };
+            match greedy {
+                Some((u, _)) => Some((u, None)),
+                // ξ and the EI in the modelled quantity's units (f, or ln f).
+                None => maximise_ei(&gp, data, &z, opts.xi / sd, false, opts, &mut rng)
+                    .map(|(u, e)| (u, Some(e * sd))),
+            }
+        });
+        let u = match next {
+            Some((u, ei)) => {
+                if let Some(ei) = ei {
+                    last_ei = ei;
+                    if ei < opts.ei_tol {
+                        low_ei += 1;
+                        if low_ei >= opts.ei_patience.max(1) {
+                            stop = format!(
+                                "expected improvement {ei:.3e} below ei_tol {:.3e} for {low_ei} iterations",
+                                opts.ei_tol
+                            );
+                            break;
+                        }
+                    } else {
+                        low_ei = 0;
+                    }
+                }
+                if too_close(&u, &units, tol2) {
+                    isolated_point(&units, d, &mut rng)
+                } else {
+                    u
+                }
+            }
+            None => isolated_point(&units, d, &mut rng),
+        };
+        evaluate(from_unit(&u, bounds), u, &mut units, &mut history)?;
+    }
+
+    let evaluations = history.len();
+    let Some((ib, fb)) = best_finite(&history) else {
+        return Err(OptimError::NoFiniteValue { evaluations });
+    };
+    Ok(OptimResult {
+        x: history[ib].0.clone(),
+        f: fb,
+        evaluations,
+        stop: format!("{stop} after {evaluations} evaluations (last max EI {last_ei:.3e})"),
+        history,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ok(v: f64) -> Result<f64, Infallible> {
+        Ok(v)
+    }
+
+    fn branin(x: &[f64]) -> f64 {
+        let pi = std::f64::consts::PI;
+        let (b, c, t) = (5.1 / (4.0 * pi * pi), 5.0 / pi, 1.0 / (8.0 * pi));
+        (x[1] - b * x[0] * x[0] + c * x[0] - 6.0).powi(2) + 10.0 * (1.0 - t) * x[0].cos() + 10.0
+    }
+
+    fn rosenbrock(x: &[f64]) -> f64 {
+        (1.0 - x[0]).powi(2) + 100.0 * (x[1] - x[0] * x[0]).powi(2)
+    }
+
+    /// A cost like the open loop's: a damped double integrator driven by `u_acc` until
+    /// `t1`, then braked, tracking a 30°, 0.6 s minimum-jerk movement; summed squared angle
+    /// error (deg²) at 10 ms samples over 1 s. Exact integration, so smooth in (u_acc, t1).
+    fn tracking(p: &[f64]) -> f64 {
+        let (u_acc, t1) = (p[0], p[1]);
+        let (b, big_t, theta_f) = (8.0f64, 0.6, 30.0f64);
+        // Piecewise-constant drive, integrated exactly: accelerate, brake 0.25 s, hold.
+        let segments = [
+            (t1, 2000.0 * u_acc),
+            (t1 + 0.25, -300.0),
+            (f64::INFINITY, 0.0),
+        ];
+        let (mut th, mut om, mut t0, mut seg, mut cost) = (0.0f64, 0.0f64, 0.0f64, 0usize, 0.0);
+        let advance = |th: f64, om: f64, a: f64, tau: f64| {
+            let w = a / b;
+            let e = (-b * tau).exp();
+            (th + w * tau + (om - w) * (1.0 - e) / b, w + (om - w) * e)
+        };
+        for k in 0..=100 {
+            let t = k as f64 * 0.01;
+            while segments[seg].0 <= t {
+                (th, om) = advance(th, om, segments[seg].1, segments[seg].0 - t0);
+                t0 = segments[seg].0;
+                seg += 1;
+            }
+            (th, om) = advance(th, om, segments[seg].1, t - t0);
+            t0 = t;
+            let s = (t / big_t).min(1.0);
+            let mj = theta_f * (10.0 * s.powi(3) - 15.0 * s.powi(4) + 6.0 * s.powi(5));
+            cost += (th - mj).powi(2);
+        }
+        cost
+    }
+
+    /// Evaluations until the best value first came within `tol` of `target`.
+    fn evals_to(r: &OptimResult, target: f64, tol: f64) -> Option<usize> {
+        r.history
+            .iter()
+            .position(|h| h.1 - target <= tol)
+            .map(|i| i + 1)
+    }
+
+    #[test]
+    fn normal_cdf_matches_reference_values() {
+        let cases = [
+            (0.0, 0.5),
+            (1.0, 0.841_344_746_068_542_9),
+            (-2.0, 0.022_750_131_948_179_195),
+            (2.5, 0.993_790_334_674_223_8),
+            (-5.0, 2.866_515_718_791_939e-7),
+            (-10.0, 7.619_853_024_160_527e-24),
+        ];
+        for (u, want) in cases {
+            let got = norm_cdf(u);
+            assert!(
+                (got - want).abs() <= 1e-14 * want,
+                "Φ({u}) = {got}, want {want}"
+            );
+        }
+        // Continuity across the switch at ±3.
+        assert!((norm_cdf(-3.0 - 1e-12) - norm_cdf(-3.0 + 1e-12)).abs() < 1e-14);
+        assert!((norm_cdf(3.0 - 1e-12) - norm_cdf(3.0 + 1e-12)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn expected_improvement_matches_hand_computed_values() {
+        // u = 1: 0.5 (Φ(1) + φ(1)) = 0.5 (0.841344746 + 0.241970725)
+        let e = expected_improvement(0.5, 0.5, 1.0, 0.0);
+        assert!((e - 0.541_657_735_293_838_3).abs() < 1e-14, "{e}");
+        // u = −2: 0.5 (−2 Φ(−2) + φ(2)) = 0.5 (−0.045500264 + 0.053990967)
+        let e = expected_improvement(1.0, 0.5, 0.0, 0.0);
+        assert!((e - 0.004_245_351_308_414_835).abs() < 1e-15, "{e}");
+        // ξ shifts the target: best 1, mean 0.3, ξ 0.2, σ 0.5 → u = 1.
+        let e = expected_improvement(0.3, 0.5, 1.0, 0.2);
+        assert!((e - 0.5 * 1.083_315_470_587_686_4).abs() < 1e-14, "{e}");
+        // σ → 0: the plain improvement, or nothing.
+        assert!((expected_improvement(0.3, 0.0, 1.0, 0.1) - 0.6).abs() < 1e-15);
+        assert_eq!(expected_improvement(1.2, 0.0, 1.0, 0.1), 0.0);
+        assert!((expected_improvement(0.3, 1e-12, 1.0, 0.1) - 0.6).abs() < 1e-12);
+        assert!((expected_improvement(0.3, f64::NAN, 1.0, 0.1) - 0.6).abs() < 1e-15);
+        // Far tail (u = −10): φ(10)(1/t² − 3/t⁴ + 15/t⁶ − 105/t⁸ + 945/t¹⁰ …), positive.
+        let t: f64 = 10.0;
+        let series = 1.0 / t.powi(2) - 3.0 / t.powi(4) + 15.0 / t.powi(6) - 105.0 / t.powi(8)
+            + 945.0 / t.powi(10)
+            - 10395.0 / t.powi(12);
+        let want = norm_pdf(t) * series;
+        let e = expected_improvement(10.0, 1.0, 0.0, 0.0);
+        assert!(e > 0.0 && ((e - want) / want).abs() < 2e-6, "{e} vs {want}");
+        // Monotone in the mean.
+        assert!(
+            expected_improvement(0.0, 1.0, 0.0, 0.0) > expected_improvement(0.1, 1.0, 0.0, 0.0)
+        );
+    }
+
+    #[test]
+    fn finds_the_global_minimum_of_branin_within_40_evaluations() {
+        let opts = BayesOptions {
+            max_evals: 40,
+            seed: 1,
+            ..Default::default()
+        };
+        let r = bayes_minimize(
+            |x: &[f64]| ok(branin(x)),
+            &[(-5.0, 10.0), (0.0, 15.0)],
+            &opts,
+        )
+        .unwrap();
+        let at = evals_to(&r, 0.397_887, 0.01);
+        println!(
+            "branin: f {:.6} at {:?}, within 0.01 after {at:?} evaluations; {}",
+            r.f, r.x, r.stop
+        );
+        assert!(r.f - 0.397_887 < 0.01, "{r:?}");
+        assert!(r.evaluations <= 40);
+        let minima = [
+            (-std::f64::consts::PI, 12.275),
+            (std::f64::consts::PI, 2.275),
+            (9.424_78, 2.475),
+        ];
+        assert!(minima
+            .iter()
+            .any(|m| (r.x[0] - m.0).abs() < 0.1 && (r.x[1] - m.1).abs() < 0.2));
+    }
+
+    #[test]
+    fn branin_over_several_seeds() {
+        // Robustness, not luck: every one of 5 seeds within 0.01 in 40 evaluations.
+        for seed in 2..7 {
+            let opts = BayesOptions {
+                max_evals: 40,
+                seed,
+                ..Default::default()
+            };
+            let r = bayes_minimize(
+                |x: &[f64]| ok(branin(x)),
+                &[(-5.0, 10.0), (0.0, 15.0)],
+                &opts,
+            )
+            .unwrap();
+            println!(
+                "branin seed {seed}: f {:.6}, within 0.01 after {:?}",
+                r.f,
+                evals_to(&r, 0.397_887, 0.01)
+            );
+            assert!(r.f - 0.397_887 < 0.01, "seed {seed}: {}", r.f);
+        }
+    }
+
+    #[test]
+    fn finds_the_bottom_of_rosenbrocks_narrow_curved_valley() {
+        // Rosenbrock on a box, positive (+1e-4) and spanning seven decades.
+        let cost = |x: &[f64]| ok(rosenbrock(x) + 1e-4);
+        let opts = BayesOptions {
+            max_evals: 80,
+            seed: 3,
+            ..Default::default()
+        };
+        let r = bayes_minimize(cost, &[(-2.0, 2.0), (-1.0, 3.0)], &opts).unwrap();
+        println!(
+            "rosenbrock: f − 1e-4 = {:.3e} at {:?}; below 1e-2 after {:?}, below 1e-3 after {:?}; {}",
+            r.f - 1e-4,
+            r.x,
+            evals_to(&r, 1e-4, 1e-2),
+            evals_to(&r, 1e-4, 1e-3),
+            r.stop
+        );
+        assert!(r.f - 1e-4 < 1e-3, "{}", r.f);
+        assert!(
+            (r.x[0] - 1.0).abs() < 0.05 && (r.x[1] - 1.0).abs() < 0.1,
+            "{:?}",
+            r.x
+        );
+    }
+
+    /// The tracking cost's minimum: best of a 101 × 101 grid, refined by pattern search.
+    fn tracking_minimum() -> f64 {
+        let mut best = (f64::INFINITY, vec![]);
+        for i in 0..=100 {
+            for j in 0..=100 {
+                let x = vec![
+                    0.005 + 0.995 * i as f64 / 100.0,
+                    0.1 + 0.6 * j as f64 / 100.0,
+                ];
+                let v = tracking(&x);
+                if v < best.0 {
+                    best = (v, x);
+                }
+            }
+        }
+        let opts = PatternOptions {
+            initial_mesh: 0.01,
+            min_mesh: 1e-9,
+            ..Default::default()
+        };
+        let bounds = [(0.005, 1.0), (0.1, 0.7)];
+        pattern_search(|x: &[f64]| ok(tracking(x)), &best.1, &bounds, &opts).map_or(best.0, |r| r.f)
+    }
+
+    #[test]
+    fn finds_the_minimum_of_a_tracking_cost_like_ours_raw_and_in_log_transform() {
+        let f_star = tracking_minimum();
+        // The valley: interior minimum, values over 3.5 decades.
+        assert!(f_star > 100.0 && f_star < 200.0, "{f_star}");
+        let bounds = [(0.005, 1.0), (0.1, 0.7)];
+        for (log, tol) in [(false, 1e-4), (true, 5e-2)] {
+            for seed in 1..4 {
+                let opts = BayesOptions {
+                    max_evals: 60,
+                    seed,
+                    log_transform: log,
+                    ..Default::default()
+                };
+                let t = std::time::Instant::now();
+                let r = bayes_minimize(|x: &[f64]| ok(tracking(x)), &bounds, &opts).unwrap();
+                println!(
+                    "tracking (log {log}, seed {seed}): f/f* − 1 = {:.2e} at {:?}; within {tol:e} after {:?}; {:.2} s",
+                    r.f / f_star - 1.0,
+                    r.x,
+                    evals_to(&r, f_star, tol * f_star),
+                    t.elapsed().as_secs_f64()
+                );
+                assert!(
+                    r.f <= f_star * (1.0 + tol),
+                    "log {log}: {} vs {f_star}",
+                    r.f
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn same_seed_same_history_other_seed_other_history() {
+        let run = |seed| {
+            let opts = BayesOptions {
+                max_evals: 15,
+                seed,
+                ..Default::default()
+            };
+            bayes_minimize(
+                |x: &[f64]| ok(branin(x)),
+                &[(-5.0, 10.0), (0.0, 15.0)],
+                &opts,
+            )
+            .unwrap()
+        };
+        let (a, b, c) = (run(9), run(9), run(10));
+        assert_eq!(a.history, b.history);
+        assert_eq!(a, b);
+        assert_ne!(a.history, c.history);
+    }
+
+    #[test]
+    fn nan_points_are_survived_and_never_returned() {
+        // NaN on a third of the box (and +∞ on a strip), the minimum elsewhere.
+        let mut nan_calls = 0;
+        let cost = |x: &[f64]| {
+            if x[0] < -1.0 {
+                nan_calls += 1;
+                ok(f64::NAN)
+            } else if x[1] > 2.5 {
+                ok(f64::INFINITY)
+            } else {
+                ok((x[0] - 0.5).powi(2) + (x[1] - 0.2).powi(2) + 1.0)
+            }
+        };
+        let opts = BayesOptions {
+            max_evals: 30,
+            seed: 4,
+            ..Default::default()
+        };
+        let r = bayes_minimize(cost, &[(-2.0, 2.0), (-1.0, 3.0)], &opts).unwrap();
+        assert!(nan_calls >= 1, "the design never hit the NaN region");
+        assert!(r.f.is_finite() && r.f < 1.01, "{}", r.f);
+        assert!(r.history.iter().any(|h| h.1.is_nan()));
+        // All NaN: a clear error, not a panic.
+        let e = bayes_minimize(
+            |_: &[f64]| ok(f64::NAN),
+            &[(0.0, 1.0)],
+            &BayesOptions {
+                max_evals: 8,
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
+        assert_eq!(e, OptimError::NoFiniteValue { evaluations: 8 });
+    }
+
+    #[test]
+    fn start_points_come_first_and_duplicates_are_skipped() {
+        let opts = BayesOptions {
+            max_evals: 12,
+            ei_tol: 0.0,
+            start: vec![vec![0.2, 0.3], vec![0.2, 0.3], vec![5.0, 0.5]],
+            ..Default::default()
+        };
+        let r = bayes_minimize(
+            |x: &[f64]| ok(x[0] + x[1]),
+            &[(0.0, 1.0), (0.0, 1.0)],
+            &opts,
+        )
+        .unwrap();
+        assert_eq!(r.history[0].0, vec![0.2, 0.3]);
+        assert_eq!(r.history[1].0, vec![1.0, 0.5]); // projected, duplicate skipped
+        assert_eq!(r.evaluations, 12);
+        for i in 0..r.history.len() {
+            for j in 0..i {
+                assert!(distance2(&r.history[i].0, &r.history[j].0) > 1e-12);
+            }
+        }
+        assert!(r.f < 0.1, "{}", r.f);
+    }
+
+    #[test]
+    fn refuses_bad_bounds_and_options_and_passes_callback_errors() {
+        let mut calls = 0;
+        let mut cost = |x: &[f64]| {
+            calls += 1;
+            ok(x[0])
+        };
+        let d = BayesOptions::default();
+        for b in [
+            vec![],
+            vec![(1.0, 0.0)],
+            vec![(0.0, 0.0)],
+            vec![(0.0, f64::NAN)],
+            vec![(f64::NEG_INFINITY, 1.0)],
+        ] {
+            assert!(
+                matches!(
+                    bayes_minimize(&mut cost, &b, &d),
+                    Err(OptimError::InvalidBounds(_))
+                ),
+                "{b:?}"
+            );
+        }
+        let bad = [
+            BayesOptions {
+                max_evals: 0,
+                ..Default::default()
+            },
+            BayesOptions {
+                xi: f64::NAN,
+                ..Default::default()
+            },
+            BayesOptions {
+                start: vec![vec![0.1, 0.2]],
+                ..Default::default()
+            },
+            BayesOptions {
+                start: vec![vec![f64::NAN]],
+                ..Default::default()
+            },
+        ];
+        for o in &bad {
+            assert!(matches!(
+                bayes_minimize(&mut cost, &[(0.0, 1.0)], o),
+                Err(OptimError::InvalidArgument(_))
+            ));
+        }
+        assert_eq!(calls, 0);
+        let mut n = 0;
+        let e = bayes_minimize(
+            |_: &[f64]| {
+                n += 1;
+                if n == 9 {
+                    Err("diverged")
+                } else {
+                    Ok(n as f64)
+                }
+            },
+            &[(0.0, 1.0)],
+            &d,
+        )
+        .unwrap_err();
+        assert_eq!(e, OptimError::Callback("diverged"));
+        let shown = format!(
+            "{}",
+            OptimError::<&str>::InvalidBounds("parameter 0".into())
+        );
+        assert!(shown.contains("parameter 0"));
+    }
+
+    #[test]
+    fn stops_early_when_nothing_is_left_to_gain() {
+        // A constant: EI is zero everywhere once the design is in.
+        let opts = BayesOptions {
+            max_evals: 50,
+            ei_tol: 1e-6,
+            ..Default::default()
+        };
+        let r = bayes_minimize(|_: &[f64]| ok(2.0), &[(0.0, 1.0), (0.0, 1.0)], &opts).unwrap();
+        assert!(r.stop.contains("ei_tol"), "{}", r.stop);
+        assert!(r.evaluations < 15, "{}", r.evaluations);
+    }
+}
