@@ -60,8 +60,8 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
     let holds = |needle: &str| {
         r.findings
             .iter()
-            .find(|f| f.0.contains(needle))
-            .map(|f| f.1)
+            .find(|f| f.name.contains(needle))
+            .map(|f| f.holds)
             .unwrap_or_else(|| panic!("finding {needle:?} missing"))
     };
     // hold with the interim parameters (params/control.json)

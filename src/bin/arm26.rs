@@ -52,15 +52,42 @@ enum Command {
     },
     /// Lists the experiments.
     List,
-    /// Fits u_acc and t1 of each movement to the minimum-jerk plan (interim, until the
-    /// Bayesian optimisation of the calibration lands) and prints them; --write stores
-    /// them in the parameter file.
-    TuneOpenLoop {
+    /// Sweeps the unknown assumptions (u_des, u_des,dec, robot inertia, start angle,
+    /// duration) in parallel, refines around the best, and scores each setting by the
+    /// paper's findings; writes <out>/explore.csv, explore.md, explore_heatmap.png/.svg and
+    /// explore_best.json; --write puts the best setting into the parameter file.
+    Explore {
         #[command(flatten)]
         common: Common,
-        /// Write the fitted values into the parameter file.
+        /// Replace the parameter file (--params) with the best setting.
         #[arg(long)]
         write: bool,
+        /// A 16-setting grid instead of the full 540 (a quick look, or a test).
+        #[arg(long)]
+        quick: bool,
+        /// Simulations of each open-loop Bayesian optimisation.
+        #[arg(long, default_value_t = 30)]
+        bayes_evals: usize,
+        /// Best grid settings to refine around.
+        #[arg(long, default_value_t = 3)]
+        refine: usize,
+    },
+    /// Calibrates the control parameters (paper §2.2.2–2.2.3): equilibria, u_acc and t1 by
+    /// Bayesian optimisation, and — with --targets — k_p, k_d, u_des,dec by pattern search
+    /// on eq. 5. Writes <out>/calibration.md and <out>/control.json; --write also replaces
+    /// the parameter file.
+    Calibrate {
+        #[command(flatten)]
+        common: Common,
+        /// Replace the parameter file (--params) with the calibrated parameters.
+        #[arg(long)]
+        write: bool,
+        /// Simulations of each open-loop Bayesian optimisation.
+        #[arg(long, default_value_t = 45)]
+        bayes_evals: usize,
+        /// Cost evaluations of the reflex-gain pattern search at most.
+        #[arg(long, default_value_t = 400)]
+        pattern_evals: usize,
     },
 }
 
@@ -75,7 +102,19 @@ fn main() {
         }
         Command::Reproduce { common } => run_experiments("all", &common),
         Command::Run { experiment, common } => run_experiments(&experiment, &common),
-        Command::TuneOpenLoop { common, write } => tune(&common, write),
+        Command::Explore {
+            common,
+            write,
+            quick,
+            bayes_evals,
+            refine,
+        } => explore(&common, write, quick, bayes_evals, refine),
+        Command::Calibrate {
+            common,
+            write,
+            bayes_evals,
+            pattern_evals,
+        } => calibrate(&common, write, bayes_evals, pattern_evals),
     };
     if let Err(e) = result {
         eprintln!("arm26: {e}");
@@ -155,26 +194,132 @@ fn write_figures(rep: &Report, dir: &Path) -> Result<(), String> {
         .map_err(|e| e.to_string())
 }
 
-fn tune(common: &Common, write: bool) -> Result<(), String> {
-    let (fmu, mut params) = load(common)?;
-    let p0 = params.clone();
-    for (name, m) in [
-        ("flexion", &mut params.flexion),
-        ("flexion_dynamic", &mut params.flexion_dynamic),
-        ("extension_dynamic", &mut params.extension_dynamic),
-    ] {
-        let (u_acc, t1, rms, n) =
-            experiments::fit_open_loop(&fmu, &p0, m).map_err(|e| format!("{name}: {e}"))?;
-        println!(
-            "{name:<18} u_acc {u_acc:.5}  t1 {t1:.5} s  RMS {:.3}°  ({n} simulations)",
-            rms.to_degrees()
-        );
-        m.u_acc = u_acc;
-        m.t1 = t1;
+fn calibrate(
+    common: &Common,
+    write: bool,
+    bayes_evals: usize,
+    pattern_evals: usize,
+) -> Result<(), String> {
+    use arm26::master::{calibrate, calibration_report, openloop};
+    if bayes_evals < 10 {
+        return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
     }
+    if pattern_evals == 0 {
+        return Err("--pattern-evals 0: at least 1".into());
+    }
+    let targets = common
+        .targets
+        .as_deref()
+        .map(arm26::master::targets::Targets::load)
+        .transpose()?;
+    let start = std::time::Instant::now();
+    let (fmu, params) = load(common)?;
+    let budget = openloop::FitBudget {
+        bayes: bayes_evals,
+        ..openloop::FitBudget::default()
+    };
+    let mut search = calibrate::ReflexSearch::default();
+    search.pattern.max_evals = pattern_evals;
+    let mut progress = |s: &str| eprintln!("arm26 calibrate: {s}");
+    let c = calibrate::calibrate(
+        &fmu,
+        &params,
+        targets.as_ref(),
+        &budget,
+        &search,
+        &mut progress,
+    )
+    .map_err(|e| e.to_string())?;
+    let md = calibration_report::markdown(&c, start.elapsed().as_secs_f64());
+    std::fs::create_dir_all(&common.out)
+        .map_err(|e| format!("cannot create {}: {e}", common.out.display()))?;
+    let text = serde_json::to_string_pretty(&c.params).map_err(|e| e.to_string())? + "\n";
+    for (path, body) in [
+        (common.out.join("calibration.md"), &md),
+        (common.out.join("control.json"), &text),
+    ] {
+        std::fs::write(&path, body).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    print!("{md}");
     if write {
-        let text = serde_json::to_string_pretty(&params).map_err(|e| e.to_string())?;
-        std::fs::write(&common.params, text + "\n")
+        std::fs::write(&common.params, &text)
+            .map_err(|e| format!("cannot write {}: {e}", common.params.display()))?;
+        println!("wrote {}", common.params.display());
+    }
+    Ok(())
+}
+
+fn explore(
+    common: &Common,
+    write: bool,
+    quick: bool,
+    bayes_evals: usize,
+    refine: usize,
+) -> Result<(), String> {
+    use arm26::master::{explore, explore_report, openloop};
+    if bayes_evals < 10 {
+        return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
+    }
+    let start = std::time::Instant::now();
+    let (fmu, params) = load(common)?;
+    let grid = if quick {
+        explore::Grid {
+            levels: [
+                vec![0.1, 0.2],
+                vec![1.0, 2.0],
+                vec![0.0, 0.06],
+                vec![60.0],
+                vec![0.4, 0.5],
+            ],
+        }
+    } else {
+        explore::Grid::standard()
+    };
+    let budget = openloop::FitBudget {
+        bayes: bayes_evals,
+        polish: 15,
+        ..openloop::FitBudget::default()
+    };
+    let bar = indicatif::ProgressBar::new(grid.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed:>4} [{bar:30}] {pos}/{len} settings")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let progress = |done: usize, total: usize| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let x = explore::explore(&fmu, &params, &grid, &budget, refine, &progress)
+        .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    let md = explore_report::write(&x, &common.out, start.elapsed().as_secs_f64())?;
+    print!("{md}");
+    let Some(best) = x.ranked.first().filter(|b| b.error.is_none()) else {
+        return Err("explore: every setting failed (see explore.csv)".into());
+    };
+    let (same, near) = explore::robustness(&x.ranked, best);
+    let mut p = best.params.clone();
+    let s = best.setting;
+    p.provenance = format!(
+        "Assumptions chosen by `arm26 explore` ({} + {} settings): u_des {}, u_des_dec {}, robot inertia {} kg m2, start {} deg, duration {} s; score {:.3}, {} of {} findings hold; {same} of {near} grid neighbours hold as many. Open loops by Bayesian optimisation ({} simulations each). Everything else from: {}",
+        x.counts.0,
+        x.counts.1,
+        s.u_des,
+        s.u_des_dec,
+        s.robot_inertia,
+        s.start_deg,
+        s.duration,
+        best.score,
+        best.holds,
+        best.findings.len(),
+        bayes_evals,
+        params.provenance
+    );
+    let text = serde_json::to_string_pretty(&p).map_err(|e| e.to_string())? + "\n";
+    let path = common.out.join("explore_best.json");
+    std::fs::write(&path, &text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    if write {
+        std::fs::write(&common.params, &text)
             .map_err(|e| format!("cannot write {}: {e}", common.params.display()))?;
         println!("wrote {}", common.params.display());
     }

@@ -333,8 +333,55 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
     })
 }
 
-/// Static net elbow torque [N m] (muscles + `external`) at `angle` [rad] with stimulations
-/// `u` held at steady state, read from a fresh instance in initialization mode.
+/// Static net elbow torque [N m] (muscles + an external torque) at a given elbow angle with
+/// stimulations held at steady state, read from one instance kept in initialization mode
+/// (the elbow angle is a fixed parameter, settable there; each query rebuilds the
+/// instance's initial state, so successive queries are independent).
+pub struct StaticProbe {
+    inst: Instance,
+    initial_angle: u32,
+    stim: Vec<u32>,
+    torque: u32,
+}
+
+impl StaticProbe {
+    /// A probe on a fresh instance of `fmu` with `extra_inertia` [kg m²] added.
+    pub fn new(fmu: &Arc<Fmu>, extra_inertia: f64) -> Result<Self, MasterError> {
+        let per = |f: &str| {
+            MUSCLE_NAMES
+                .iter()
+                .map(|m| fmu.real(&format!("{m}.{f}")))
+                .collect::<Result<Vec<_>, _>>()
+        };
+        let mut inst: Instance = fmu.instantiate("equilibrium", false, false)?;
+        inst.setup_experiment(None, 0.0, None)?;
+        inst.enter_initialization_mode()?;
+        inst.set_real(&[fmu.real("elbow.extra_inertia")?], &[extra_inertia])?;
+        Ok(Self {
+            inst,
+            initial_angle: fmu.real("elbow.initial_angle")?,
+            stim: per("u")?,
+            torque: fmu.real("elbow.muscle_torque")?,
+        })
+    }
+
+    /// Net static elbow torque [N m] at `angle` [rad] with stimulations `u` plus
+    /// `external` [N m].
+    pub fn torque(
+        &mut self,
+        angle: f64,
+        u: &[f64; N_MUSCLES],
+        external: f64,
+    ) -> Result<f64, MasterError> {
+        self.inst.set_real(&[self.initial_angle], &[angle])?;
+        self.inst.set_real(&self.stim, u)?;
+        let mut tau = [0.0];
+        self.inst.get_real(&[self.torque], &mut tau)?;
+        Ok(tau[0] + external)
+    }
+}
+
+/// [`StaticProbe::torque`] on a fresh instance (one query).
 pub fn static_torque(
     fmu: &Arc<Fmu>,
     angle: f64,
@@ -342,14 +389,5 @@ pub fn static_torque(
     external: f64,
     extra_inertia: f64,
 ) -> Result<f64, MasterError> {
-    let v = Vrs::new(fmu)?;
-    let mut inst: Instance = fmu.instantiate("equilibrium", false, false)?;
-    inst.setup_experiment(None, 0.0, None)?;
-    inst.set_real(&[v.initial_angle], &[angle])?;
-    inst.enter_initialization_mode()?;
-    inst.set_real(&v.stim, u)?;
-    inst.set_real(&[v.inertia], &[extra_inertia])?;
-    let mut tau = [0.0];
-    inst.get_real(&[v.outputs[3]], &mut tau)?;
-    Ok(tau[0] + external)
+    StaticProbe::new(fmu, extra_inertia)?.torque(angle, u, external)
 }

@@ -8,165 +8,48 @@
 use super::cosim::{self, Impulse, MasterError, RunResult, RunSpec, SpindleReference, TorqueDrive};
 use super::criteria::{self, Criteria};
 use super::importer::Fmu;
+use super::openloop::{open_loop, plan, tracking_rms};
 use super::params::{ControlParams, Movement};
 use super::trace::Trace;
-use crate::control::{JointPd, MinJerk, ReflexGains, Triphasic};
-use crate::model::N_MUSCLES;
+use crate::control::{JointPd, ReflexGains, Triphasic};
 use std::sync::Arc;
 
-/// Muscles the elbow movements use (the shoulder is locked).
-const ELBOW: [usize; 4] = [2, 3, 4, 5];
-
-/// The stimulation minimising Σ(u_i − u_des)² over the four elbow muscles subject to zero
-/// net static elbow torque (paper eq. 3; the squared reading of spec §6.2), bounds
-/// [u_min, 1]; the shoulder muscles stay at u_des. Returns the stimulations and the
-/// residual torque [N m].
-pub fn equilibrium(
-    fmu: &Arc<Fmu>,
-    angle: f64,
-    u_des: f64,
-    u_min: f64,
-    external: f64,
-    inertia: f64,
-) -> Result<([f64; N_MUSCLES], f64), MasterError> {
-    let torque = |u: &[f64; N_MUSCLES]| cosim::static_torque(fmu, angle, u, external, inertia);
-    // KKT: u = clamp(u_des − μ ∇τ(u)). For a fixed direction g the constraint
-    // τ(clamp(u_des − μ g)) = 0 is monotone in μ and solved exactly by bisection; then g is
-    // updated at the new point until it stops changing.
-    let at = |g: &[f64; 4], mu: f64| -> [f64; N_MUSCLES] {
-        let mut u = [u_des; N_MUSCLES];
-        for (k, &i) in ELBOW.iter().enumerate() {
-            u[i] = (u_des - mu * g[k]).clamp(u_min, 1.0);
-        }
-        u
-    };
-    let gradient = |u: &[f64; N_MUSCLES]| -> Result<[f64; 4], MasterError> {
-        let mut g = [0.0; 4];
-        for (k, &i) in ELBOW.iter().enumerate() {
-            let h = 1e-6;
-            let (mut a, mut b) = (*u, *u);
-            a[i] += h;
-            b[i] -= h;
-            g[k] = (torque(&a)? - torque(&b)?) / (2.0 * h);
-        }
-        Ok(g)
-    };
-    let mut u = [u_des; N_MUSCLES];
-    let mut g = gradient(&u)?;
-    let mut tau = torque(&u)?;
-    for _ in 0..30 {
-        let norm = g.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if !(norm > 0.0) {
-            break;
-        }
-        let dir = g.map(|x| x / norm);
-        // bracket μ: all stimulations saturate within |μ| ≤ 2/min|dir| (or at 1e3)
-        let reach = dir
-            .iter()
-            .filter(|x| x.abs() > 1e-12)
-            .map(|x| 2.0 / x.abs())
-            .fold(0.0f64, f64::max)
-            .min(1e3);
-        let (mut lo, mut hi) = (-reach, reach);
-        let (flo, fhi) = (torque(&at(&dir, lo))?, torque(&at(&dir, hi))?);
-        if flo.signum() == fhi.signum() {
-            return Err(MasterError::Config(format!(
-                "no feasible equilibrium at {:.1}° with u_des = {u_des}: the elbow muscles cannot balance {external} N m (torque spans {fhi:.3} … {flo:.3} N m)",
-                angle.to_degrees()
-            )));
-        }
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
-                break;
-            }
-            let f = torque(&at(&dir, mid))?;
-            if f == 0.0 {
-                (lo, hi) = (mid, mid);
-                break;
-            }
-            if f.signum() == flo.signum() {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        let next = at(&dir, 0.5 * (lo + hi));
-        tau = torque(&next)?;
-        let g_next = gradient(&next)?;
-        let n2 = g_next.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let turn = (0..4)
-            .map(|k| (g_next[k] / n2 - dir[k]).abs())
-            .fold(0.0, f64::max);
-        u = next;
-        g = g_next;
-        if turn < 1e-9 {
-            break;
-        }
-    }
-    if !(tau.abs() <= 1e-9) {
-        return Err(MasterError::Config(format!(
-            "no equilibrium found at {:.1}° with u_des = {u_des}: residual torque {tau:e} N m (stimulations {u:?})",
-            angle.to_degrees()
-        )));
-    }
-    Ok((u, tau))
+/// One finding of spec §8.1, checked on the runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finding {
+    /// What the paper reports.
+    pub name: String,
+    /// Whether it holds here.
+    pub holds: bool,
+    /// The numbers behind the verdict.
+    pub detail: String,
+    /// By how much it holds (> 0) or fails (≤ 0), on a scale where 1 is a clear margin
+    /// (each finding says its scale); clipped to [−1, 1], −1 where undefined (NaN).
+    pub margin: f64,
 }
 
-/// The planned trajectory of a movement.
-pub fn plan(m: &Movement) -> MinJerk {
-    MinJerk {
-        start: m.start_deg.to_radians(),
-        end: m.end_deg.to_radians(),
-        onset: crate::control::triphasic::ONSET,
-        duration: m.duration,
-    }
-}
-
-/// The open loop of a movement: equilibria from the FMU, u_acc and t1 from the parameters.
-pub fn open_loop(fmu: &Arc<Fmu>, m: &Movement, inertia: f64) -> Result<Triphasic, MasterError> {
-    let start = m.start_deg.to_radians();
-    let end = m.end_deg.to_radians();
-    let (u0, _) = equilibrium(fmu, start, m.u_des, m.u_min, m.constant_torque, inertia)?;
-    let (u_final, _) = equilibrium(fmu, end, m.u_des, m.u_min, m.constant_torque, inertia)?;
-    let (u_dec, _) = equilibrium(fmu, end, m.u_des_dec, m.u_min, m.constant_torque, inertia)?;
-    let flex = end > start;
-    let agonists = core::array::from_fn(|i| {
-        if flex {
-            i == 2 || i == 4
+impl Finding {
+    fn new(name: String, holds: bool, detail: String, margin: f64) -> Self {
+        let margin = if margin.is_nan() {
+            -1.0
         } else {
-            i == 3 || i == 5
-        }
-    });
-    let involved = core::array::from_fn(|i| ELBOW.contains(&i));
-    Ok(Triphasic {
-        u0,
-        u_acc: m.u_acc,
-        u_min: m.u_min,
-        t1: m.t1,
-        t2: m.t2,
-        u_dec,
-        u_final,
-        agonists,
-        involved,
-    })
-}
-
-/// RMS difference between a run's elbow angle and the plan over [0, t2] [rad].
-pub fn tracking_rms(trace: &Trace, plan: &MinJerk, t2: f64) -> f64 {
-    let th = trace.column("elbow.angle").unwrap_or(&[]);
-    let (mut s, mut n) = (0.0, 0usize);
-    for (k, &t) in trace.time.iter().enumerate() {
-        if t <= t2 {
-            let e = th[k] - plan.angle(t);
-            s += e * e;
-            n += 1;
+            margin.clamp(-1.0, 1.0)
+        };
+        Self {
+            name,
+            holds,
+            detail,
+            margin,
         }
     }
-    if n == 0 {
+}
+
+/// The smaller of two margins (NaN-propagating: a NaN makes the finding undefined).
+fn both(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
         f64::NAN
     } else {
-        (s / n as f64).sqrt()
+        a.min(b)
     }
 }
 
@@ -194,8 +77,8 @@ pub struct Report {
     pub static_deltas: Vec<(String, String, f64, f64)>,
     /// Dynamic perturbations: (case, variant, quotient 37.5 ms, quotient 100 ms).
     pub quotients: Vec<(String, String, f64, f64)>,
-    /// Findings of spec §8.1: (finding, holds, detail).
-    pub findings: Vec<(String, bool, String)>,
+    /// Findings of spec §8.1.
+    pub findings: Vec<Finding>,
 }
 
 impl Report {
@@ -229,7 +112,7 @@ impl Ctx<'_> {
             reflex: None,
             torque_drive: None,
             extra_inertia: self.p.robot_inertia,
-            extra_damping: 0.0,
+            extra_damping: self.p.robot_damping,
             constant_torque: m.constant_torque,
             impulse: None,
             duration: self.p.duration,
@@ -300,7 +183,7 @@ pub fn reproduce(
         "unperturbed flexion, open loop",
         sign,
     )?;
-    let rms = tracking_rms(&reference.trace, &plan, p.flexion.t2).to_degrees();
+    let rms = tracking_rms(&reference.trace, &plan, p.flexion.t2, p.dt).to_degrees();
     report.open_loops.push(("flexion".into(), open, rms));
     let lam = Arc::new(reference.spindle.clone());
     // the closed loop without a perturbation reproduces the reference exactly
@@ -320,13 +203,15 @@ pub fn reproduce(
         .enumerate()
         .filter(|(_, n)| n.starts_with("u_closed."))
         .all(|(k, _)| cr.trace.values[k].iter().all(|v| *v == 0.0));
-    report.findings.push((
+    // margin: 1 − RMS/1° (−1 if the feedback is not zero)
+    report.findings.push(Finding::new(
         "unperturbed: open loop tracks minimum jerk; feedback exactly zero".into(),
         fb_zero && rms <= 1.0,
         format!(
             "RMS to minimum jerk {rms:.2}° (goal ≤ 1°); feedback {}",
             if fb_zero { "exactly zero" } else { "NOT zero" }
         ),
+        if fb_zero { 1.0 - rms } else { -1.0 },
     ));
     if which == "static" || which == "all" {
         run_static(&ctx, &mut report, open, &lam, &reference, sign, progress)?;
@@ -432,7 +317,8 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
         let (dv, dd) = get(case, "closed_50ms");
         let holds = dv * sv > 0.0 && dd * sd > 0.0;
         let word = |s: f64| if s > 0.0 { "↑" } else { "↓" };
-        f.push((
+        // margin: the smaller of Δv0 along its sign / 2 °/s and Δd along its sign / 0.5°
+        f.push(Finding::new(
             format!(
                 "{case}: early velocity {} and dysmetria {} (closed loop 50 ms)",
                 word(sv),
@@ -440,14 +326,17 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
             ),
             holds,
             format!("Δv0 = {dv:+.2} °/s, Δd = {dd:+.2}°"),
+            both(dv * sv / 2.0, dd * sd / 0.5),
         ));
     }
     let (_, d_open) = get("inertia_plus", "open");
     let (_, d_torque) = get("inertia_plus", "torque_open");
-    f.push((
+    // margin: the smaller of Δd open / 0.5° and −Δd torque / 0.5°
+    f.push(Finding::new(
         "inertia_plus overshoots with the open-loop muscle model, undershoots with the open-loop torque model".into(),
         d_open > 0.0 && d_torque < 0.0,
         format!("Δd open loop {d_open:+.2}°, torque model {d_torque:+.2}°"),
+        both(d_open / 0.5, -d_torque / 0.5),
     ));
     let target = p.flexion.end_deg;
     let miss: Vec<f64> = STATIC_CASES
@@ -459,10 +348,12 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
         })
         .collect();
     let miss_min = miss.iter().copied().fold(f64::INFINITY, f64::min);
-    f.push((
+    // margin: (smallest miss − 1°) / 1°
+    f.push(Finding::new(
         "torque-driven model without feedback misses the target".into(),
         miss_min > 1.0,
         format!("smallest final error of the four cases {miss_min:.2}° (> 1° counts as missed)"),
+        miss_min - 1.0,
     ));
     let osc = STATIC_CASES
         .iter()
@@ -472,10 +363,12 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
                 .is_some_and(|r| crossings(&r.trace, target.to_radians(), p.flexion.t2) >= 2)
         })
         .count();
-    f.push((
+    // margin: (cases − 1.5) / 2.5
+    f.push(Finding::new(
         "torque-driven model with 100 ms feedback oscillates around the target".into(),
         osc >= 2,
         format!("{osc} of 4 cases cross the target at least twice after t2"),
+        (osc as f64 - 1.5) / 2.5,
     ));
     let share = |v: &str| {
         STATIC_CASES
@@ -502,8 +395,9 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
 }
 
 /// The paper's bound on the feedback share: below 34 % (50 ms) and 16 % (25 ms).
-fn share_finding(kind: &str, s50: f64, s25: f64) -> (String, bool, String) {
-    (
+/// Margin: the smaller of the relative distances to the two bounds.
+fn share_finding(kind: &str, s50: f64, s25: f64) -> Finding {
+    Finding::new(
         format!("{kind}: feedback share below 34 % (50 ms) and 16 % (25 ms)"),
         s50 < 0.34 && s25 < 0.16,
         format!(
@@ -511,6 +405,7 @@ fn share_finding(kind: &str, s50: f64, s25: f64) -> (String, bool, String) {
             100.0 * s50,
             100.0 * s25
         ),
+        both((0.34 - s50) / 0.34, (0.16 - s25) / 0.16),
     )
 }
 
@@ -544,20 +439,17 @@ fn force_rise(run: &Trace, reference: &Trace) -> [f64; 3] {
 }
 
 /// The Fig. 9 finding: the perturbed run raises all three forces above the reference.
-fn forces_finding(
-    report: &Report,
-    run: &str,
-    reference: &str,
-    what: &str,
-) -> (String, bool, String) {
+fn forces_finding(report: &Report, run: &str, reference: &str, what: &str) -> Finding {
     let rise = match (report.run(run), report.run(reference)) {
         (Some(a), Some(b)) => force_rise(&a.trace, &b.trace),
         _ => [f64::NAN; 3],
     };
-    (
+    // margin: the smallest rise / 10 N
+    Finding::new(
         format!("{what} raises muscle, contact and joint constraint forces (Fig. 9)"),
         rise.iter().all(|r| *r > 0.0),
         format!("largest rise over the reference: F_MTU {:+.1} N, contact {:+.1} N, constraint {:+.1} N", rise[0], rise[1], rise[2]),
+        both(both(rise[0], rise[1]), rise[2]) / 10.0,
     )
 }
 
@@ -612,7 +504,7 @@ fn run_dynamic(
         report.open_loops.push((
             format!("{mv_name}_dynamic"),
             open,
-            tracking_rms(&r.trace, &plan(m), m.t2).to_degrees(),
+            tracking_rms(&r.trace, &plan(m), m.t2, p.dt).to_degrees(),
         ));
         // pulse onset: 25 % of the movement done in the reference run
         let th = r.trace.column("elbow.angle").unwrap_or(&[]);
@@ -684,7 +576,15 @@ fn run_dynamic(
         } else {
             *q > 1.0 && !reversed
         };
-        f.push((
+        // margin: with: (1 − q)/0.5; against: (q − 1)/1, −1 if the movement reverses
+        let margin = if with {
+            (1.0 - q) / 0.5
+        } else if *reversed {
+            -1.0
+        } else {
+            q - 1.0
+        };
+        f.push(Finding::new(
             format!(
                 "{case}: the pulse {} the velocity after 37.5 ms ({variant}){}",
                 if with { "raises" } else { "lowers" },
@@ -704,6 +604,7 @@ fn run_dynamic(
                     ""
                 }
             ),
+            margin,
         ));
     }
     let share = |v: &str| {
@@ -725,60 +626,4 @@ fn run_dynamic(
     ));
     report.findings.extend(f);
     Ok(())
-}
-
-/// Fits u_acc and t1 of a movement so that the open loop tracks the minimum-jerk plan
-/// (least RMS angle error over [0, t2]) by a compass search from the given values: a
-/// deterministic, derivative-free local method (issue 5 replaces it with the paper's
-/// Bayesian optimisation). Returns (u_acc, t1, RMS [rad], evaluations).
-pub fn fit_open_loop(
-    fmu: &Arc<Fmu>,
-    p: &ControlParams,
-    m: &Movement,
-) -> Result<(f64, f64, f64, usize), MasterError> {
-    let base = open_loop(fmu, m, p.robot_inertia)?;
-    let plan = plan(m);
-    let mut evals = 0usize;
-    let mut cost = |u_acc: f64, t1: f64| -> Result<f64, MasterError> {
-        evals += 1;
-        let mut open = base;
-        open.u_acc = u_acc;
-        open.t1 = t1;
-        let spec = RunSpec {
-            name: "fit".into(),
-            start_angle: m.start_deg.to_radians(),
-            open_loop: Some(open),
-            reflex: None,
-            torque_drive: None,
-            extra_inertia: p.robot_inertia,
-            extra_damping: 0.0,
-            constant_torque: m.constant_torque,
-            impulse: None,
-            duration: m.t2,
-            dt: p.dt,
-        };
-        Ok(tracking_rms(&cosim::run(fmu, &spec)?.trace, &plan, m.t2))
-    };
-    let (mut x, mut y) = (m.u_acc, m.t1);
-    let mut best = cost(x, y)?;
-    let (mut sx, mut sy) = (0.05, 0.02);
-    while sx > 1e-4 || sy > 1e-4 {
-        let mut improved = false;
-        for (dx, dy) in [(sx, 0.0), (-sx, 0.0), (0.0, sy), (0.0, -sy)] {
-            let (nx, ny) = (
-                (x + dx).clamp(m.u_min, 1.0),
-                (y + dy).clamp(0.1 + p.dt, m.t2),
-            );
-            let c = cost(nx, ny)?;
-            if c < best {
-                (x, y, best, improved) = (nx, ny, c, true);
-                break;
-            }
-        }
-        if !improved {
-            sx *= 0.5;
-            sy *= 0.5;
-        }
-    }
-    Ok((x, y, best, evals))
 }

@@ -50,10 +50,10 @@ const Y_TICKS: usize = 10;
 /// Font sizes in pixels.
 const TITLE_SIZE: u32 = 30;
 const CAPTION_SIZE: u32 = 23;
-const DESC_SIZE: u32 = 19;
-const TICK_SIZE: u32 = 16;
+pub(super) const DESC_SIZE: u32 = 19;
+pub(super) const TICK_SIZE: u32 = 16;
 const LEGEND_SIZE: u32 = 16;
-const NOTE_SIZE: u32 = 14;
+pub(super) const NOTE_SIZE: u32 = 14;
 
 /// Tableau 10: distinguishable, and readable by most colour-blind readers.
 const PALETTE: [RGBColor; 10] = [
@@ -236,7 +236,7 @@ fn ensure_fonts() -> bool {
 }
 
 /// `stem` with `.ext` appended (not substituted: a stem may hold dots, like `fig6.a`).
-fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
+pub(super) fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
     let mut name = OsString::from(stem.as_os_str());
     name.push(".");
     name.push(ext);
@@ -245,7 +245,7 @@ fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
 
 /// Draw one figure with `png` into `stem.png` and with `svg` into `stem.svg`, both
 /// `size` pixels; any error or panic becomes a [`FigureError`] naming the file.
-fn render<P, S>(stem: &Path, size: (u32, u32), png: P, svg: S) -> Result<(), FigureError>
+pub(super) fn render<P, S>(stem: &Path, size: (u32, u32), png: P, svg: S) -> Result<(), FigureError>
 where
     P: FnOnce(&DrawingArea<BitMapBackend<'_>, Shift>) -> Result<(), String>,
     S: FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), String>,
@@ -291,12 +291,12 @@ fn guarded(path: &Path, draw: impl FnOnce() -> Result<(), String>) -> Result<(),
 }
 
 /// Render any displayable plotters error as text.
-fn text<E: fmt::Display>(e: E) -> String {
+pub(super) fn text<E: fmt::Display>(e: E) -> String {
     e.to_string()
 }
 
 /// The font of a given size in the figure family.
-fn font(size: u32) -> TextStyle<'static> {
+pub(super) fn font(size: u32) -> TextStyle<'static> {
     (FAMILY, size).into_font().into()
 }
 
@@ -517,7 +517,7 @@ fn draw_lines<DB: DrawingBackend>(
 }
 
 /// Draw the figure title in the top band; returns the area below it.
-fn titled<DB: DrawingBackend>(
+pub(super) fn titled<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     title: &str,
 ) -> Result<DrawingArea<DB, Shift>, String> {

@@ -3,13 +3,19 @@
 //! nature; that code lives in `importer.rs` and `log.rs`, each block with its reason.
 #![allow(unsafe_code)]
 
+pub mod calibrate;
+pub mod calibration_report;
 pub mod cosim;
 pub mod criteria;
 pub mod description;
 pub mod experiments;
+pub mod explore;
+pub mod explore_report;
 pub mod figures;
+pub mod heatmap;
 pub mod importer;
 pub mod log;
+pub mod openloop;
 pub mod paper_figures;
 pub mod params;
 pub mod report;

@@ -72,6 +72,10 @@ pub struct ControlParams {
     pub torque_feedback: TorqueFeedback,
     /// Forearm inertia of the exoskeleton robot (Bhanpuri's KINARM; unknown) [kg m²].
     pub robot_inertia: f64,
+    /// Elbow damping of the exoskeleton robot (unknown; 0 when absent from the file)
+    /// [N m s/rad].
+    #[serde(default)]
+    pub robot_damping: f64,
     /// Static perturbations: inertia increase, decrease [kg m²]; damping increase,
     /// decrease [N m s/rad].
     pub static_perturbations: [f64; 4],
@@ -138,6 +142,7 @@ impl ControlParams {
             0.5,
         )?;
         in_range("robot_inertia", self.robot_inertia, 0.0, 1.0)?;
+        in_range("robot_damping", self.robot_damping, 0.0, 5.0)?;
         in_range("dt", self.dt, 1e-5, 0.01)?;
         in_range("duration", self.duration, 0.5, 10.0)?;
         in_range("impulse_fraction", self.impulse_fraction, 0.0, 1.0)?;

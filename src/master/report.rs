@@ -11,10 +11,16 @@ use std::path::Path;
 pub fn summary_markdown(r: &Report) -> String {
     let mut s = String::from("# Arm26: the paper's experiments through Arm26.fmu\n\n");
     s.push_str("## Findings (model-spec §8.1)\n\n| finding | holds | detail |\n|---|---|---|\n");
-    for (f, ok, d) in &r.findings {
-        let _ = writeln!(s, "| {f} | {} | {d} |", if *ok { "yes" } else { "**no**" });
+    for f in &r.findings {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} |",
+            f.name,
+            if f.holds { "yes" } else { "**no**" },
+            f.detail
+        );
     }
-    let n_ok = r.findings.iter().filter(|f| f.1).count();
+    let n_ok = r.findings.iter().filter(|f| f.holds).count();
     let _ = writeln!(
         s,
         "\n{n_ok} of {} findings hold with these parameters.\n",
@@ -104,14 +110,16 @@ pub fn summary_terminal(r: &Report) -> String {
         );
     }
     s.push('\n');
-    for (f, ok, d) in &r.findings {
+    for f in &r.findings {
         let _ = writeln!(
             s,
-            "[{}] {f}\n      {d}",
-            if *ok { "holds" } else { "FAILS" }
+            "[{}] {}\n      {}",
+            if f.holds { "holds" } else { "FAILS" },
+            f.name,
+            f.detail
         );
     }
-    let n_ok = r.findings.iter().filter(|f| f.1).count();
+    let n_ok = r.findings.iter().filter(|f| f.holds).count();
     let _ = writeln!(s, "\n{n_ok} of {} findings hold.", r.findings.len());
     s
 }

@@ -1,0 +1,460 @@
+//! `arm26 explore`: the paper's findings depend on numbers it does not print (spec §9): the
+//! co-contraction levels u_des and u_des,dec, the inertia the exoskeleton robot adds to the
+//! forearm, the start angle of the 30° flexion and its minimum-jerk duration. This module
+//! searches them instead of guessing: a parallel sweep over a grid of settings (rayon),
+//! then a local refinement around the best ones, each setting running the whole pipeline —
+//! equilibria, the open loop of every movement by Bayesian optimisation, and every static and
+//! dynamic experiment of `reproduce` — scored by the findings of spec §8.1 that hold and by
+//! what margin, plus a genuine braking phase (t1 < t2 − 0.05 s).
+//!
+//! Score = (findings that hold) + ½ · mean margin, each finding's margin in [−1, 1]
+//! ([`super::experiments::Finding::margin`]), so the count decides and the margin breaks
+//! ties. The reflex gains stay as in the parameters (eq. 5 needs experimental targets).
+
+use super::cosim::MasterError;
+use super::experiments::{self, Finding};
+use super::importer::Fmu;
+use super::openloop::{self, FitBudget, OpenLoopFit};
+use super::params::ControlParams;
+use rayon::prelude::*;
+use std::sync::Arc;
+
+/// The assumptions searched, in [`Setting::values`] order.
+pub const AXES: [&str; 5] = [
+    "u_des",
+    "u_des_dec",
+    "robot_inertia",
+    "start_deg",
+    "duration",
+];
+
+/// Units of [`AXES`], for tables and figures.
+pub const UNITS: [&str; 5] = ["–", "–", "kg m²", "°", "s"];
+
+/// One setting of the unknown assumptions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Setting {
+    /// Co-contraction of the hold phases [–].
+    pub u_des: f64,
+    /// Co-contraction of the braking phase [–].
+    pub u_des_dec: f64,
+    /// Forearm inertia of the exoskeleton robot [kg m²].
+    pub robot_inertia: f64,
+    /// Start elbow angle of the flexion (the end is 30° further) [°].
+    pub start_deg: f64,
+    /// Minimum-jerk duration [s].
+    pub duration: f64,
+}
+
+impl Setting {
+    /// The values in [`AXES`] order.
+    pub fn values(&self) -> [f64; 5] {
+        [
+            self.u_des,
+            self.u_des_dec,
+            self.robot_inertia,
+            self.start_deg,
+            self.duration,
+        ]
+    }
+
+    fn from_values(v: [f64; 5]) -> Self {
+        Self {
+            u_des: v[0],
+            u_des_dec: v[1],
+            robot_inertia: v[2],
+            start_deg: v[3],
+            duration: v[4],
+        }
+    }
+
+    /// The setting read off parameters (the flexion's values).
+    pub fn of(p: &ControlParams) -> Self {
+        Self {
+            u_des: p.flexion.u_des,
+            u_des_dec: p.flexion.u_des_dec,
+            robot_inertia: p.robot_inertia,
+            start_deg: p.flexion.start_deg,
+            duration: p.flexion.duration,
+        }
+    }
+
+    /// `p` with this setting in every movement: the flexions from `start_deg` to
+    /// `start_deg` + 30°, the extension back; the other values unchanged.
+    pub fn apply(&self, p: &ControlParams) -> ControlParams {
+        let mut q = p.clone();
+        q.robot_inertia = self.robot_inertia;
+        let span = (p.flexion.end_deg - p.flexion.start_deg).abs();
+        for (m, flex) in [
+            (&mut q.flexion, true),
+            (&mut q.flexion_dynamic, true),
+            (&mut q.extension_dynamic, false),
+        ] {
+            m.u_des = self.u_des;
+            m.u_des_dec = self.u_des_dec;
+            m.duration = self.duration;
+            let (a, b) = (self.start_deg, self.start_deg + span);
+            (m.start_deg, m.end_deg) = if flex { (a, b) } else { (b, a) };
+        }
+        q
+    }
+}
+
+/// The levels of each assumption; the sweep is their full product.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// Levels per axis, in [`AXES`] order.
+    pub levels: [Vec<f64>; 5],
+}
+
+impl Grid {
+    /// The default sweep: 6 × 3 × 5 × 2 × 3 = 540 settings. u_des,dec is given relative to
+    /// u_des (½, 1, 2 ×), the robot inertia spans the issue's 0–0.15 kg m², the start
+    /// angles are the spec's 60° and its alternative 45°.
+    pub fn standard() -> Self {
+        Self {
+            levels: [
+                vec![0.05, 0.1, 0.15, 0.2, 0.25, 0.3],
+                vec![0.5, 1.0, 2.0],
+                vec![0.0, 0.03, 0.06, 0.1, 0.15],
+                vec![45.0, 60.0],
+                vec![0.4, 0.5, 0.6],
+            ],
+        }
+    }
+
+    /// Number of settings.
+    pub fn len(&self) -> usize {
+        self.levels.iter().map(Vec::len).product()
+    }
+
+    /// Whether the grid is empty.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Every setting (u_des,dec = level × u_des), with its level index on each axis.
+    pub fn settings(&self) -> Vec<([usize; 5], Setting)> {
+        let mut out = Vec::with_capacity(self.len());
+        let l = &self.levels;
+        for a in 0..l[0].len() {
+            for b in 0..l[1].len() {
+                for c in 0..l[2].len() {
+                    for d in 0..l[3].len() {
+                        for e in 0..l[4].len() {
+                            let v = [l[0][a], l[1][b] * l[0][a], l[2][c], l[3][d], l[4][e]];
+                            out.push(([a, b, c, d, e], Setting::from_values(v)));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// What one setting gave.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// The setting.
+    pub setting: Setting,
+    /// Level index on each axis (None for refinement points off the grid).
+    pub index: Option<[usize; 5]>,
+    /// Score (see the module documentation); −∞ when the pipeline failed.
+    pub score: f64,
+    /// Findings that hold.
+    pub holds: usize,
+    /// The findings, with the braking-phase check last.
+    pub findings: Vec<Finding>,
+    /// The fitted open loops: flexion, flexion with the constant torque, extension.
+    pub fits: Vec<OpenLoopFit>,
+    /// The parameters with the fitted open loops.
+    pub params: ControlParams,
+    /// Why the pipeline failed, if it did.
+    pub error: Option<String>,
+    /// Simulations run.
+    pub simulations: usize,
+}
+
+/// The braking-phase check of the issue: margin (t2 − 0.05 s − t1) / 0.05 s.
+fn braking(fit: &OpenLoopFit, t2: f64) -> Finding {
+    let gap = t2 - 0.05 - fit.t1;
+    Finding {
+        name: "the flexion's open loop has a genuine braking phase (t1 < t2 − 0.05 s)".into(),
+        holds: gap > 0.0,
+        detail: format!("t1 = {:.3} s, t2 = {t2:.3} s", fit.t1),
+        margin: (gap / 0.05).clamp(-1.0, 1.0),
+    }
+}
+
+/// Runs the whole pipeline for one setting. Never fails: a failure is an outcome with the
+/// error and score −∞.
+pub fn evaluate(
+    fmu: &Arc<Fmu>,
+    base: &ControlParams,
+    setting: Setting,
+    index: Option<[usize; 5]>,
+    budget: &FitBudget,
+) -> Outcome {
+    let mut q = setting.apply(base);
+    let mut out = Outcome {
+        setting,
+        index,
+        score: f64::NEG_INFINITY,
+        holds: 0,
+        findings: Vec::new(),
+        fits: Vec::new(),
+        params: q.clone(),
+        error: None,
+        simulations: 0,
+    };
+    let result = (|| -> Result<(), MasterError> {
+        let fixed = q.clone();
+        for m in [
+            &mut q.flexion,
+            &mut q.flexion_dynamic,
+            &mut q.extension_dynamic,
+        ] {
+            let fit = openloop::fit_open_loop(fmu, &fixed, m, budget)?;
+            out.simulations += fit.simulations.0 + fit.simulations.1;
+            m.u_acc = fit.u_acc;
+            m.t1 = fit.t1;
+            out.fits.push(fit);
+        }
+        let report = experiments::reproduce(fmu, &q, "all", &mut |_| {})?;
+        out.simulations += report.runs.len();
+        out.findings = report.findings;
+        out.findings.push(braking(&out.fits[0], q.flexion.t2));
+        Ok(())
+    })();
+    out.params = q;
+    match result {
+        Ok(()) => {
+            out.holds = out.findings.iter().filter(|f| f.holds).count();
+            let mean = out.findings.iter().map(|f| f.margin).sum::<f64>()
+                / out.findings.len().max(1) as f64;
+            out.score = out.holds as f64 + 0.5 * mean;
+        }
+        Err(e) => out.error = Some(e.to_string()),
+    }
+    out
+}
+
+/// The influence of each axis on the score: the spread (max − min) of the mean score over
+/// each of its levels (main effects), failed settings counted at the lowest score seen.
+pub fn influence(grid: &Grid, outcomes: &[Outcome]) -> [f64; 5] {
+    let floor = outcomes
+        .iter()
+        .map(|o| o.score)
+        .filter(|s| s.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    core::array::from_fn(|axis| {
+        let means: Vec<f64> = (0..grid.levels[axis].len())
+            .filter_map(|l| {
+                let s: Vec<f64> = outcomes
+                    .iter()
+                    .filter(|o| o.index.is_some_and(|i| i[axis] == l))
+                    .map(|o| if o.score.is_finite() { o.score } else { floor })
+                    .collect();
+                (!s.is_empty()).then(|| s.iter().sum::<f64>() / s.len() as f64)
+            })
+            .collect();
+        let (lo, hi) = means
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &m| {
+                (a.min(m), b.max(m))
+            });
+        if means.is_empty() {
+            0.0
+        } else {
+            hi - lo
+        }
+    })
+}
+
+/// The best score over the other axes for each pair of levels of axes `a` (rows) and `b`
+/// (columns); NaN where every setting failed.
+pub fn best_over(grid: &Grid, outcomes: &[Outcome], a: usize, b: usize) -> Vec<Vec<f64>> {
+    (0..grid.levels[a].len())
+        .map(|i| {
+            (0..grid.levels[b].len())
+                .map(|j| {
+                    outcomes
+                        .iter()
+                        .filter(|o| o.index.is_some_and(|x| x[a] == i && x[b] == j))
+                        .map(|o| o.score)
+                        .filter(|s| s.is_finite())
+                        .fold(f64::NAN, f64::max)
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Robustness of a grid point: of its neighbours one level away on one axis, how many hold
+/// as many findings as it does, and how many there are.
+pub fn robustness(outcomes: &[Outcome], best: &Outcome) -> (usize, usize) {
+    let Some(bi) = best.index else {
+        return (0, 0);
+    };
+    let near: Vec<&Outcome> = outcomes
+        .iter()
+        .filter(|o| {
+            o.index.is_some_and(|i| {
+                let d: Vec<usize> = (0..5).map(|k| i[k].abs_diff(bi[k])).collect();
+                d.iter().sum::<usize>() == 1
+            })
+        })
+        .collect();
+    (
+        near.iter().filter(|o| o.holds >= best.holds).count(),
+        near.len(),
+    )
+}
+
+/// Settings around `s` at half the grid spacing on each axis (two per axis, inside the
+/// grid's range).
+pub fn neighbours(grid: &Grid, s: &Setting, index: [usize; 5]) -> Vec<Setting> {
+    let mut out = Vec::new();
+    for axis in 0..5 {
+        let l = &grid.levels[axis];
+        let scale = if axis == 1 { s.u_des } else { 1.0 };
+        let here = l[index[axis]];
+        for next in [index[axis].checked_sub(1), Some(index[axis] + 1)] {
+            if let Some(&other) = next.and_then(|k| l.get(k)) {
+                let mut v = s.values();
+                v[axis] = 0.5 * (here + other) * scale;
+                out.push(Setting::from_values(v));
+            }
+        }
+    }
+    out
+}
+
+/// The sweep and its refinement, best first.
+#[derive(Debug, Clone)]
+pub struct Exploration {
+    /// The grid swept.
+    pub grid: Grid,
+    /// Every outcome (grid and refinement), sorted by score, best first.
+    pub ranked: Vec<Outcome>,
+    /// Influence of each axis ([`influence`]).
+    pub influence: [f64; 5],
+    /// Settings swept on the grid and in the refinement.
+    pub counts: (usize, usize),
+}
+
+/// Sweeps `grid` in parallel, then refines around the `refine` best grid points;
+/// `progress` is called after every setting with (done, total).
+pub fn explore(
+    fmu: &Arc<Fmu>,
+    base: &ControlParams,
+    grid: &Grid,
+    budget: &FitBudget,
+    refine: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Exploration, MasterError> {
+    base.check().map_err(MasterError::Config)?;
+    if grid.is_empty() {
+        return Err(MasterError::Config(
+            "explore: the grid has no setting".into(),
+        ));
+    }
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let total = grid.len();
+    let tick = |t: usize| {
+        let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(n, t);
+    };
+    let mut outcomes: Vec<Outcome> = grid
+        .settings()
+        .into_par_iter()
+        .map(|(i, s)| {
+            let o = evaluate(fmu, base, s, Some(i), budget);
+            tick(total);
+            o
+        })
+        .collect();
+    let influence = influence(grid, &outcomes);
+    let mut order: Vec<usize> = (0..outcomes.len()).collect();
+    order.sort_by(|&a, &b| outcomes[b].score.total_cmp(&outcomes[a].score));
+    let seeds: Vec<(Setting, [usize; 5])> = order
+        .iter()
+        .take(refine)
+        .filter_map(|&k| outcomes[k].index.map(|i| (outcomes[k].setting, i)))
+        .collect();
+    let extra: Vec<Setting> = seeds
+        .iter()
+        .flat_map(|(s, i)| neighbours(grid, s, *i))
+        .collect();
+    done.store(0, std::sync::atomic::Ordering::Relaxed);
+    let n_extra = extra.len();
+    let refined: Vec<Outcome> = extra
+        .into_par_iter()
+        .map(|s| {
+            let o = evaluate(fmu, base, s, None, budget);
+            tick(n_extra);
+            o
+        })
+        .collect();
+    outcomes.extend(refined);
+    outcomes.sort_by(|a, b| b.score.total_cmp(&a.score));
+    Ok(Exploration {
+        grid: grid.clone(),
+        ranked: outcomes,
+        influence,
+        counts: (total, n_extra),
+    })
+}
+
+/// The ranked table as CSV: rank, the assumptions, score, findings held, the fitted open
+/// loop of the flexion, and each finding's margin.
+pub fn ranked_csv(x: &Exploration) -> String {
+    let mut s = String::from("rank");
+    for a in AXES {
+        s.push(',');
+        s.push_str(a);
+    }
+    s.push_str(",score,holds,of,flexion_u_acc,flexion_t1,flexion_rms_deg,simulations,error");
+    let names: Vec<String> = x
+        .ranked
+        .iter()
+        .find(|o| !o.findings.is_empty())
+        .map(|o| o.findings.iter().map(|f| f.name.clone()).collect())
+        .unwrap_or_default();
+    for k in 0..names.len() {
+        s.push_str(&format!(",margin_{}", k + 1));
+    }
+    s.push('\n');
+    for (r, o) in x.ranked.iter().enumerate() {
+        s.push_str(&format!("{}", r + 1));
+        for v in o.setting.values() {
+            s.push_str(&format!(",{v}"));
+        }
+        let f = o.fits.first();
+        s.push_str(&format!(
+            ",{},{},{},{},{},{},{},\"{}\"",
+            o.score,
+            o.holds,
+            o.findings.len(),
+            f.map_or(f64::NAN, |f| f.u_acc),
+            f.map_or(f64::NAN, |f| f.t1),
+            f.map_or(f64::NAN, |f| f.rms.to_degrees()),
+            o.simulations,
+            o.error.as_deref().unwrap_or("").replace('"', "'")
+        ));
+        for k in 0..names.len() {
+            let m = o.findings.get(k).map_or(f64::NAN, |f| f.margin);
+            s.push_str(&format!(",{m}"));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// The two most influential axes, most influential first.
+pub fn top_axes(influence: &[f64; 5]) -> (usize, usize) {
+    let mut order = [0usize, 1, 2, 3, 4];
+    order.sort_by(|&a, &b| influence[b].total_cmp(&influence[a]));
+    (order[0], order[1])
+}
