@@ -293,7 +293,7 @@ fn maximise_ei(
 
     let n_global = opts.candidates.div_ceil(2);
     let mut seq = RSequence::new(d, rng);
-    let mut scored: Vec<(f64, Vec<f64>)> = Vec::with_capacity(opts.candidates);
+    let mut scored: Vec<(f64, Vec<f64>)> = Vec::with_capacity(opts.candidates.min(1 << 16));
     for k in 0..opts.candidates {
         let u = if k < n_global {
             seq.next_point()
@@ -394,7 +394,8 @@ pub fn bayes_minimize<E>(
         (2 * d + 2).clamp(4, 10)
     } else {
         opts.initial
-    };
+    }
+    .min(opts.max_evals);
     for x in starts {
         if history.len() >= opts.max_evals {
             break;
