@@ -1,0 +1,233 @@
+//! Valgrind on the C example and on a Rust-side run (issue 6, "valgrind (or ASan) clean on
+//! the C example"; tests/c_programs.rs runs the same example under ASan/UBSan).
+//!
+//! - `examples/c/reference_flexion.c` is built as tests/c_programs.rs builds it (same
+//!   warnings as errors, `include/arm26.h` and the official `fmi2Functions.h`, linked to the
+//!   binary of the real `Arm26.fmu`) but without sanitizers, which cannot run under
+//!   valgrind, and run under `valgrind --error-exitcode=99 --leak-check=full
+//!   --errors-for-leak-kinds=definite`: no invalid read or write, no use of uninitialised
+//!   values, no definite leak, and the same 1000 rows as the native run.
+//! - The Rust side: this test binary runs itself under the same valgrind command with only
+//!   `rust_side_payload` selected, which loads the FMU through the project's importer
+//!   (unzip, dlopen, the C logger shim), runs 200 steps of the reference flexion through two
+//!   instances (one of them reset and rerun), serializes and restores a state, and frees
+//!   the instances. The binary stays loaded to the end (see the payload: unloading it
+//!   leaks its static tables, a known bug with an ignored test in tests/soak_threads.rs).
+//!
+//! Valgrind must be installed (Debian/Ubuntu package `valgrind`); without it the tests fail
+//! and say so.
+
+mod common;
+use arm26::fmi2::vr::*;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const VALGRIND_ARGS: [&str; 5] = [
+    "--error-exitcode=99",
+    "--leak-check=full",
+    "--errors-for-leak-kinds=definite",
+    "--track-origins=yes",
+    "--quiet",
+];
+
+/// Fails with an installation hint if valgrind cannot be run.
+fn require_valgrind() {
+    let ok = Command::new("valgrind")
+        .arg("--version")
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false);
+    assert!(
+        ok,
+        "valgrind is not installed (or not on PATH): install it, e.g. `apt-get install -y valgrind`"
+    );
+}
+
+fn valgrind(args: &[&std::ffi::OsStr]) -> Output {
+    Command::new("valgrind")
+        .args(VALGRIND_ARGS)
+        .args(args)
+        .output()
+        .expect("run valgrind")
+}
+
+#[track_caller]
+fn assert_clean(what: &str, out: &Output) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.code() != Some(99),
+        "valgrind found errors in {what}:\n{stderr}"
+    );
+    assert!(
+        out.status.success(),
+        "{what} failed under valgrind ({}):\n{stderr}",
+        out.status
+    );
+    // --quiet prints nothing but errors (and the program's own messages)
+    for marker in [
+        "Invalid read",
+        "Invalid write",
+        "uninitialised",
+        "definitely lost in",
+    ] {
+        assert!(
+            !stderr.contains(marker),
+            "valgrind: {marker} in {what}:\n{stderr}"
+        );
+    }
+}
+
+/// A directory with `libarm26.so` = the FMU's `binaries/linux64/Arm26.so`.
+fn lib_dir(tag: &str) -> PathBuf {
+    let fmu = common::load_fmu();
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("valgrind-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    std::fs::copy(
+        fmu.dir().join("binaries/linux64/Arm26.so"),
+        dir.join("libarm26.so"),
+    )
+    .expect("copy");
+    dir
+}
+
+/// Builds a C source of the repository as tests/c_programs.rs does, minus the sanitizers.
+fn build(src: &str, lib: &Path, exe: &Path) {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let out = Command::new("cc")
+        .args([
+            "-std=c11",
+            "-Wall",
+            "-Wextra",
+            "-Wpedantic",
+            "-Werror",
+            "-g",
+            "-O1",
+        ])
+        .arg(format!("-I{root}/include"))
+        .arg(format!("-I{root}/include/fmi2"))
+        .arg(format!("{root}/{src}"))
+        .arg(format!("-L{}", lib.display()))
+        .arg("-larm26")
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .arg("-o")
+        .arg(exe)
+        .output()
+        .expect("cc");
+    assert!(
+        out.status.success(),
+        "compiling {src} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn the_c_example_is_valgrind_clean() {
+    require_valgrind();
+    let lib = lib_dir("c");
+    let exe = lib.join("reference_flexion");
+    build("examples/c/reference_flexion.c", &lib, &exe);
+    let csv = lib.join("flexion.csv");
+    let out = valgrind(&[exe.as_os_str(), csv.as_os_str()]);
+    assert_clean("examples/c/reference_flexion.c", &out);
+    // it really ran: 1000 rows, ending near 89°
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 1000, "rows written");
+    let angle: f64 = rows[999]
+        .split(',')
+        .nth(1)
+        .and_then(|x| x.parse().ok())
+        .expect("angle");
+    assert!(
+        (angle.to_degrees() - 89.2).abs() < 1.0,
+        "elbow at {}°",
+        angle.to_degrees()
+    );
+}
+
+/// Environment variable naming the packaged FMU for the payload (so the payload does not
+/// run the packager under valgrind).
+const PAYLOAD_FMU: &str = "ARM26_VALGRIND_FMU";
+
+#[test]
+#[ignore = "payload of rust_side_run_is_valgrind_clean (runs under valgrind)"]
+fn rust_side_payload() {
+    let path = std::env::var_os(PAYLOAD_FMU).map_or_else(common::fmu_path, PathBuf::from);
+    let fmu = arm26::master::Fmu::load(path).expect("load");
+    let stim: Vec<u32> = (0..6).map(|k| ARM26_VR_STIMULATION + k).collect();
+    let outs: Vec<u32> = arm26::fmi2::variables::table()
+        .iter()
+        .filter(|v| {
+            v.causality == arm26::fmi2::variables::Causality::Output
+                && v.ty == arm26::fmi2::variables::Type::Real
+        })
+        .map(|v| v.vr)
+        .collect();
+    let mut values = vec![0.0; outs.len()];
+    let mut run = |i: &mut arm26::master::Instance, steps: usize| {
+        for k in 0..steps {
+            let t = k as f64 * 1e-3;
+            i.set_real(&stim, &arm26::reference::stimulation(t))
+                .expect("u");
+            i.do_step(t, 1e-3).expect("step");
+            i.get_real(&outs, &mut values).expect("get");
+            assert!(values.iter().all(|v| v.is_finite()));
+        }
+        values[1]
+    };
+    let mut a = common::ready(&fmu, "valgrind-a");
+    let first = run(&mut a, 200);
+    let state = a.get_state().expect("get state");
+    let bytes = a.serialize_state(&state).expect("serialize");
+    a.free_state(state).expect("free");
+    a.reset().expect("reset");
+    a.setup_experiment(None, 0.0, None).expect("setup");
+    a.enter_initialization_mode().expect("enter");
+    a.exit_initialization_mode().expect("exit");
+    assert_eq!(run(&mut a, 200).to_bits(), first.to_bits());
+    let mut b = common::ready(&fmu, "valgrind-b");
+    let restored = b.deserialize_state(&bytes).expect("deserialize");
+    b.set_state(&restored).expect("set state");
+    b.free_state(restored).expect("free");
+    // a refused input goes through the logger (the variadic C shim)
+    assert!(b
+        .set_real(&[ARM26_VR_EXTERNAL_TORQUE + 1], &[f64::NAN])
+        .is_err());
+    b.terminate().expect("terminate");
+    drop((a, b));
+    // Keep the binary loaded to the end: its static tables are still referenced then
+    // (reachable), whereas after dlclose valgrind rightly calls them definitely lost, the
+    // leak of tests/soak_threads.rs::loading_and_unloading_the_fmu_leaks_nothing (ignored,
+    // a known bug). The unpacked directory goes now, as the drop would remove it.
+    std::fs::remove_dir_all(fmu.dir()).expect("remove the unpacked FMU");
+    static KEEP: std::sync::OnceLock<std::sync::Arc<arm26::master::Fmu>> =
+        std::sync::OnceLock::new();
+    KEEP.set(fmu).expect("once");
+}
+
+#[test]
+fn rust_side_run_is_valgrind_clean() {
+    require_valgrind();
+    let fmu = common::fmu_path();
+    let me = std::env::current_exe().expect("test binary");
+    let out = Command::new("valgrind")
+        .args(VALGRIND_ARGS)
+        .arg(&me)
+        .args([
+            "rust_side_payload",
+            "--exact",
+            "--ignored",
+            "--test-threads=1",
+        ])
+        .env(PAYLOAD_FMU, &fmu)
+        .output()
+        .expect("run valgrind");
+    assert_clean("the Rust-side payload", &out);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("1 passed"),
+        "the payload did not run:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
