@@ -3,6 +3,10 @@
 //!
 //! - Early velocity (Bhanpuri 2014; paper §2.2.3): the elbow velocity 155 ms after the
 //!   velocity first exceeds 10 °/s in magnitude [°/s].
+//! - Both criteria below read their event times off the linear interpolant between
+//!   communication points, not the nearest sample: on a 1 ms grid a sampled test
+//!   `|θ̈| < 2 °/s²` misses a band crossed between two samples, and the criterion then
+//!   jumps with the parameters (the calibration's pattern search stalls on such steps).
 //! - Dysmetria: the paper's sentence is garbled (spec §6.4). Reading taken: the time of first
 //!   correction is the first time after the peak speed at which |θ̇| < 2 °/s or
 //!   |θ̈| < 2 °/s²; dysmetria is the position there minus the position at 1 s, signed along
@@ -47,35 +51,78 @@ fn col<'a>(t: &'a Trace, name: &str) -> &'a [f64] {
     t.column(name).unwrap_or(&[])
 }
 
-/// Early velocity [°/s] of a movement in direction `sign` (+1 flexion, −1 extension).
+/// Where, within the sample interval ending at index `k`, the linear interpolant of `x`
+/// first reaches the band |x| ≤ `band` coming from outside it, as a fraction in [0, 1];
+/// None when it does not reach it in that interval.
+fn enters_band(x0: f64, x1: f64, band: f64) -> Option<f64> {
+    if x0.abs() <= band {
+        return Some(0.0);
+    }
+    let edge = band * x0.signum();
+    // x(w) = x0 + w (x1 − x0) reaches the edge on x0's side
+    let w = (x0 - edge) / (x0 - x1);
+    (w.is_finite() && (0.0..=1.0).contains(&w)).then_some(w)
+}
+
+/// Early velocity [°/s]: the velocity 155 ms after |θ̇| first exceeds 10 °/s, both times
+/// interpolated linearly between communication points (so the criterion varies
+/// continuously with the parameters, not in steps of the grid).
 pub fn early_velocity(t: &Trace) -> f64 {
     let v = col(t, "elbow.velocity");
     let thr = 10f64.to_radians();
     match v.iter().position(|x| x.abs() > thr) {
-        Some(k) => t
-            .at("elbow.velocity", t.time[k] + 0.155)
+        Some(0) => t
+            .at("elbow.velocity", t.time[0] + 0.155)
             .map_or(f64::NAN, f64::to_degrees),
+        Some(k) => {
+            let (a, b) = (v[k - 1].abs(), v[k].abs());
+            let w = ((thr - a) / (b - a)).clamp(0.0, 1.0);
+            let tc = t.time[k - 1] + w * (t.time[k] - t.time[k - 1]);
+            t.at("elbow.velocity", tc + 0.155)
+                .map_or(f64::NAN, f64::to_degrees)
+        }
         None => f64::NAN,
     }
 }
 
-/// (dysmetria [°], time of first correction [s]) for a movement in direction `sign`.
+/// (dysmetria [°], time of first correction [s]) for a movement in direction `sign`: the
+/// first time after the peak speed at which |θ̇| < 2 °/s or |θ̈| < 2 °/s² (the latter
+/// once the deceleration has left that band: at the peak θ̈ = 0), found on the
+/// linear interpolant between communication points (a band crossed between two samples
+/// counts, at the time its edge is crossed), and the angle there minus the angle at the
+/// end, along the movement.
 pub fn dysmetria(t: &Trace, sign: f64) -> (f64, f64) {
     let v = col(t, "elbow.velocity");
     let a = col(t, "elbow.acceleration");
     let th = col(t, "elbow.angle");
-    if v.is_empty() {
+    if v.is_empty() || a.len() != v.len() || th.len() != v.len() {
         return (f64::NAN, f64::NAN);
     }
     let peak = (0..v.len())
         .max_by(|&i, &j| (v[i] * sign).total_cmp(&(v[j] * sign)))
         .unwrap_or(0);
     let (vt, at) = (2f64.to_radians(), 2f64.to_radians());
-    let Some(k) = (peak + 1..v.len()).find(|&k| v[k].abs() < vt || a[k].abs() < at) else {
-        return (f64::NAN, f64::NAN);
-    };
-    let end = th[th.len() - 1];
-    (((th[k] - end) * sign).to_degrees(), t.time[k])
+    // At the peak speed θ̈ = 0 by definition: the acceleration test arms only once the
+    // deceleration has left the band.
+    let mut armed = false;
+    for k in peak + 1..v.len() {
+        let acc = if armed {
+            enters_band(a[k - 1], a[k], at)
+        } else {
+            armed = a[k].abs() > at;
+            None
+        };
+        let w = match (enters_band(v[k - 1], v[k], vt), acc) {
+            (Some(x), Some(y)) => x.min(y),
+            (Some(x), None) | (None, Some(x)) => x,
+            (None, None) => continue,
+        };
+        let tc = t.time[k - 1] + w * (t.time[k] - t.time[k - 1]);
+        let angle = th[k - 1] + w * (th[k] - th[k - 1]);
+        let end = th[th.len() - 1];
+        return (((angle - end) * sign).to_degrees(), tc);
+    }
+    (f64::NAN, f64::NAN)
 }
 
 /// Velocity quotient θ̇(t_p)/θ̇(t_p + Δt).
@@ -142,16 +189,21 @@ mod tests {
 
     /// A synthetic movement: a minimum-jerk flexion of 30° with an overshoot bump.
     fn synthetic(overshoot: f64) -> Trace {
+        shifted(overshoot, 0.0)
+    }
+
+    /// The same, started `delay` later.
+    fn shifted(overshoot: f64, delay: f64) -> Trace {
         let m = crate::control::MinJerk {
             start: 0.0,
             end: (30f64 + overshoot).to_radians(),
-            onset: 0.1,
+            onset: 0.1 + delay,
             duration: 0.5,
         };
         let back = crate::control::MinJerk {
             start: 0.0,
             end: -overshoot.to_radians(),
-            onset: 0.6,
+            onset: 0.6 + delay,
             duration: 0.3,
         };
         let mut t = Trace::new(
@@ -187,12 +239,19 @@ mod tests {
             onset: 0.1,
             duration: 0.5,
         };
-        let t0 = (0..1000)
-            .map(|k| k as f64 * 1e-3)
-            .find(|&x| m.velocity(x).to_degrees() > 10.0)
-            .unwrap_or(0.0);
-        let want = m.velocity(t0 + 0.155).to_degrees();
-        assert!((ev - want).abs() < 1e-9, "{ev} vs {want}");
+        // independently: the exact crossing of 10 °/s by bisection, then 155 ms on
+        let (mut lo, mut hi) = (0.1, 0.35);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if m.velocity(mid).to_degrees() > 10.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let want = m.velocity(lo + 0.155).to_degrees();
+        // linear interpolation on a 1 ms grid: within 0.01 °/s
+        assert!((ev - want).abs() < 1e-2, "{ev} vs {want}");
         let (d, _) = dysmetria(&t, 1.0);
         assert!(d.abs() < 0.05, "no overshoot: {d}");
         let (d, tc) = dysmetria(&synthetic(3.0), 1.0);
@@ -207,5 +266,24 @@ mod tests {
             .abs()
                 < 1e-12
         );
+    }
+
+    #[test]
+    fn criteria_vary_continuously_with_a_sub_grid_shift() {
+        // shifting the movement by 0 … 1 ms in 0.1 ms steps moves the criteria smoothly:
+        // no jump of a whole grid step (early velocity) or of a missed band (dysmetria)
+        let c: Vec<(f64, f64)> = (0..=10)
+            .map(|k| {
+                let t = shifted(3.0, k as f64 * 1e-4);
+                (early_velocity(&t), dysmetria(&t, 1.0).0)
+            })
+            .collect();
+        for w in c.windows(2) {
+            assert!(
+                (w[1].0 - w[0].0).abs() < 0.05,
+                "early velocity steps: {c:?}"
+            );
+            assert!((w[1].1 - w[0].1).abs() < 0.05, "dysmetria steps: {c:?}");
+        }
     }
 }
