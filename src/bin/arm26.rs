@@ -72,6 +72,13 @@ enum Command {
         #[arg(long, default_value_t = 3)]
         refine: usize,
     },
+    /// One-at-a-time relative sensitivities of the criteria (early velocity, dysmetria,
+    /// velocity quotient) to each control parameter at ±1 % and ±10 %, in parallel; writes
+    /// <out>/sensitivity.md and sensitivity.png/.svg.
+    Sensitivity {
+        #[command(flatten)]
+        common: Common,
+    },
     /// Calibrates the control parameters (paper §2.2.2–2.2.3): equilibria, u_acc and t1 by
     /// Bayesian optimisation, and — with --targets — k_p, k_d, u_des,dec by pattern search
     /// on eq. 5. Writes <out>/calibration.md and <out>/control.json; --write also replaces
@@ -109,6 +116,7 @@ fn main() {
             bayes_evals,
             refine,
         } => explore(&common, write, quick, bayes_evals, refine),
+        Command::Sensitivity { common } => sensitivity(&common),
         Command::Calibrate {
             common,
             write,
@@ -323,5 +331,26 @@ fn explore(
             .map_err(|e| format!("cannot write {}: {e}", common.params.display()))?;
         println!("wrote {}", common.params.display());
     }
+    Ok(())
+}
+
+fn sensitivity(common: &Common) -> Result<(), String> {
+    use arm26::master::{figures, sensitivity};
+    let start = std::time::Instant::now();
+    let (fmu, params) = load(common)?;
+    let x = sensitivity::sensitivity(&fmu, &params).map_err(|e| e.to_string())?;
+    let md = sensitivity::markdown(&x, start.elapsed().as_secs_f64());
+    std::fs::create_dir_all(&common.out)
+        .map_err(|e| format!("cannot create {}: {e}", common.out.display()))?;
+    let path = common.out.join("sensitivity.md");
+    std::fs::write(&path, &md).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    figures::bar_figure(
+        &common.out.join("sensitivity"),
+        "Relative sensitivity of the criteria to the control parameters",
+        "S = (Δc/c) / (Δp/p)",
+        &sensitivity::bars(&x),
+    )
+    .map_err(|e| e.to_string())?;
+    print!("{md}");
     Ok(())
 }

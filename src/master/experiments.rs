@@ -473,6 +473,26 @@ fn crossings(t: &Trace, target: f64, t_from: f64) -> usize {
     n
 }
 
+/// The time [s] at which the reference run of `m` has done `fraction` of the movement,
+/// interpolated between communication points (the pulse of the dynamic experiments starts
+/// there; the co-simulation puts a communication point on it). The end of the run if the
+/// movement never gets that far.
+pub fn pulse_onset(trace: &Trace, m: &Movement, fraction: f64) -> f64 {
+    let th = trace.column("elbow.angle").unwrap_or(&[]);
+    let (a0, a1) = (m.start_deg.to_radians(), m.end_deg.to_radians());
+    let sign = (a1 - a0).signum();
+    let goal = a0 + fraction * (a1 - a0);
+    let last = trace.time.last().copied().unwrap_or(0.0);
+    match th.iter().position(|x| (x - goal) * sign >= 0.0) {
+        Some(0) => trace.time.first().copied().unwrap_or(0.0),
+        Some(k) => {
+            let w = ((goal - th[k - 1]) / (th[k] - th[k - 1])).clamp(0.0, 1.0);
+            trace.time[k - 1] + w * (trace.time[k] - trace.time[k - 1])
+        }
+        None => last,
+    }
+}
+
 /// A run variant: name, reflex delay (closed loop), torque model (with its feedback).
 type Variant<'a> = (&'a str, Option<f64>, Option<Option<JointPd>>);
 
@@ -506,15 +526,7 @@ fn run_dynamic(
             open,
             tracking_rms(&r.trace, &plan(m), m.t2, p.dt).to_degrees(),
         ));
-        // pulse onset: 25 % of the movement done in the reference run
-        let th = r.trace.column("elbow.angle").unwrap_or(&[]);
-        let (a0, a1) = (m.start_deg.to_radians(), m.end_deg.to_radians());
-        let goal = a0 + p.impulse_fraction * (a1 - a0);
-        let k = th
-            .iter()
-            .position(|x| (x - goal) * sign >= 0.0)
-            .unwrap_or(0);
-        let onset = (r.trace.time[k] / p.dt).round() * p.dt;
+        let onset = pulse_onset(&r.trace, m, p.impulse_fraction);
         let lam = Arc::new(r.spindle.clone());
         let pd = ctx.joint_pd();
         let drive = |fb: Option<JointPd>| torque_drive(&r, fb);

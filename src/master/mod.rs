@@ -19,6 +19,7 @@ pub mod openloop;
 pub mod paper_figures;
 pub mod params;
 pub mod report;
+pub mod sensitivity;
 pub mod targets;
 pub mod trace;
 

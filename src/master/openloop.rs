@@ -323,7 +323,6 @@ pub fn fit_open_loop(
         initial: 8,
         max_evals: budget.bayes.max(9),
         seed: budget.seed,
-        log_transform: true,
         start: vec![start],
         ..BayesOptions::default()
     };
