@@ -240,7 +240,6 @@ fn eight_threads_by_eight_instances_are_bit_identical_to_serial() {
 /// variable table, its index) are heap blocks that nothing frees when the library is
 /// unloaded (valgrind: "definitely lost", allocated under the first fmi2Instantiate).
 #[test]
-#[ignore = "bug: every FMU load/unload cycle leaks about 140 KB (static tables of the FMU binary outlive dlclose)"]
 fn loading_and_unloading_the_fmu_leaks_nothing() {
     let _g = lock();
     let path = common::fmu_path();

@@ -13,7 +13,7 @@ use super::logger::{Category, Logger};
 use super::model_description::guid;
 use super::snapshot::{self, Snapshot, SNAPSHOT_MAGIC};
 use super::state_machine::{Call, State};
-use super::variables::Type;
+use super::variables::{Tables, Type};
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -115,6 +115,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         }
         let g = unsafe { c_str(fmuGUID) }.ok_or("fmuGUID is NULL or not UTF-8")?;
+        // first, so that the GUID (computed once per load) reuses the shared tables
+        let tables = Tables::shared();
         if g != guid() {
             return Err(format!(
                 "GUID {g} does not match this binary's {} (stale or foreign modelDescription.xml?)",
@@ -122,7 +124,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         }
         let panic_hook = std::env::var_os("ARM26_FMU_TEST_PANIC").is_some();
-        let inst = Instance::new(logger.clone(), panic_hook);
+        let inst = Instance::new(tables, logger.clone(), panic_hook);
         if inst.logger.calls_enabled() {
             inst.logger.log(
                 FMI2_OK,
@@ -250,7 +252,8 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     with_instance(c, Call::Reset, |inst| {
-        inst.set_core(Core::new());
+        let core = Core::new(&inst.tables);
+        inst.set_core(core);
         inst.logger.reset();
         FMI2_OK
     })
@@ -606,7 +609,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     with_instance(c, Call::FmuState, |inst| {
         match (snapshot(FMUstate), size.is_null()) {
             (Some(s), false) => {
-                unsafe { *size = snapshot::serialize(&s.core).len() };
+                unsafe { *size = snapshot::serialize(&s.core, &inst.tables).len() };
                 FMI2_OK
             }
             _ => inst.report(
@@ -637,7 +640,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 Err(FmiError::error("FMUstate is not an Arm26 FMU state")),
             );
         };
-        let bytes = snapshot::serialize(&s.core);
+        let bytes = snapshot::serialize(&s.core, &inst.tables);
         if bytes.len() != size {
             return inst.report(
                 "fmi2SerializeFMUstate",
@@ -679,7 +682,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 Err(FmiError::error("serializedState or FMUstate is NULL")),
             );
         };
-        match snapshot::deserialize(bytes) {
+        match snapshot::deserialize(bytes, &inst.tables) {
             Ok(core) => {
                 let existing = unsafe { *FMUstate };
                 match snapshot(existing) {

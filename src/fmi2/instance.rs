@@ -6,10 +6,11 @@
 use super::ffi::{fmi2Status, FMI2_ERROR, FMI2_OK, FMI2_WARNING};
 use super::logger::{Category, Logger};
 use super::state_machine::State;
-use super::variables::{self, Access, Causality, Config, InputSlot, Type, Variable};
+use super::variables::{self, Access, Causality, Config, InputSlot, Tables, Type, Variable};
 use crate::model::{Arm26, Evaluation, Inputs};
 use crate::simulation::{InitialConditions, SavedState, Simulation};
 use crate::solver::Control;
+use std::sync::Arc;
 
 /// A refused call: the status to return and the log text.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,10 +49,11 @@ pub struct Core {
 }
 
 impl Core {
-    /// As just instantiated.
-    pub fn new() -> Self {
+    /// As just instantiated (the start values of `tables`).
+    pub fn new(tables: &Tables) -> Self {
         let stimulation = core::array::from_fn(|i| {
-            variables::lookup(super::vr::ARM26_VR_STIMULATION + i as u32, Type::Real)
+            tables
+                .lookup(super::vr::ARM26_VR_STIMULATION + i as u32, Type::Real)
                 .and_then(|v| v.start)
                 .unwrap_or(0.0)
         });
@@ -114,12 +116,6 @@ impl Core {
     }
 }
 
-impl Default for Core {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 /// An instance as the host sees it.
 pub struct Instance {
     /// Guard against foreign pointers.
@@ -132,6 +128,9 @@ pub struct Instance {
     cache: Option<Evaluation>,
     /// Test hook: panic inside fmi2DoStep (set from the environment at instantiation).
     pub panic_in_do_step: bool,
+    /// The variable table, shared with the other live instances; the last instance to be
+    /// freed frees it (nothing of it outlives the library: `variables.rs`).
+    pub tables: Arc<Tables>,
 }
 
 /// `Instance::magic` of a live instance.
@@ -139,13 +138,14 @@ pub const MAGIC: u64 = 0x4152_4d32_3646_4d55; // "ARM26FMU"
 
 impl Instance {
     /// A new instance.
-    pub fn new(logger: Logger, panic_in_do_step: bool) -> Self {
+    pub fn new(tables: Arc<Tables>, logger: Logger, panic_in_do_step: bool) -> Self {
         Self {
             magic: MAGIC,
             logger,
-            core: Core::new(),
+            core: Core::new(&tables),
             cache: None,
             panic_in_do_step,
+            tables,
         }
     }
 
@@ -159,10 +159,6 @@ impl Instance {
                 e.status
             }
         }
-    }
-
-    fn warn(&self, text: &str) {
-        self.logger.log(FMI2_WARNING, Category::Warning, text);
     }
 
     /// Replaces the saved part (fmi2SetFMUstate, fmi2Reset).
@@ -214,19 +210,20 @@ impl Instance {
 
     /// fmi2SetReal / fmi2SetBoolean for one variable.
     pub fn set(&mut self, vr: u32, ty: Type, value: f64) -> Result<fmi2Status, FmiError> {
-        let Some(var) = variables::lookup(vr, ty) else {
+        // `var` borrows `self.tables`: the setters get the fields they change
+        let Some(var) = self.tables.lookup(vr, ty) else {
             return Err(FmiError::error(format!(
                 "unknown {ty:?} value reference {vr}"
             )));
         };
         let state = self.core.state;
-        match var.causality {
+        let status = match var.causality {
             Causality::Parameter
                 if matches!(state, State::Instantiated | State::InitializationMode) =>
             {
-                self.set_parameter(var, value)
+                self.core.set_parameter(var, value)
             }
-            Causality::Input => self.set_input(var, value),
+            Causality::Input => self.core.set_input(var, value, &self.logger),
             Causality::Parameter => Err(FmiError::error(format!(
                 "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
                 var.name
@@ -235,9 +232,14 @@ impl Instance {
                 "{} ({:?}) cannot be set",
                 var.name, var.causality
             ))),
-        }
+        }?;
+        self.cache = None;
+        Ok(status)
     }
+}
 
+impl Core {
+    /// Takes a parameter value (the caller drops the cached evaluation).
     fn set_parameter(&mut self, var: &Variable, value: f64) -> Result<fmi2Status, FmiError> {
         if !value.is_finite() {
             return Err(FmiError::error(format!(
@@ -245,7 +247,7 @@ impl Instance {
                 var.name
             )));
         }
-        let mut cfg = self.core.config.clone();
+        let mut cfg = self.config.clone();
         match var.access {
             Access::Config(f) => *f(&mut cfg) = value,
             Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu) = value,
@@ -271,13 +273,19 @@ impl Instance {
                 var.name
             )));
         }
-        self.core.config = cfg;
-        self.core.sim = None;
-        self.cache = None;
+        self.config = cfg;
+        self.sim = None;
         Ok(FMI2_OK)
     }
 
-    fn set_input(&mut self, var: &Variable, value: f64) -> Result<fmi2Status, FmiError> {
+    /// Takes an input value (the caller drops the cached evaluation); a clamped
+    /// stimulation is a warning in `logger`.
+    fn set_input(
+        &mut self,
+        var: &Variable,
+        value: f64,
+        logger: &Logger,
+    ) -> Result<fmi2Status, FmiError> {
         let Access::Input(slot) = var.access else {
             return Err(FmiError::error(format!("{} is not an input", var.name)));
         };
@@ -287,16 +295,20 @@ impl Instance {
                 var.name
             )));
         }
-        let mut inputs = self.core.inputs;
+        let mut inputs = self.inputs;
         let mut status = FMI2_OK;
         match slot {
             InputSlot::Stimulation(i) => {
                 let c = value.clamp(0.0, 1.0);
                 if c != value {
-                    self.warn(&format!(
-                        "{} = {value} is outside [0, 1]: clamped to {c} (paper eq. 1)",
-                        var.name
-                    ));
+                    logger.log(
+                        FMI2_WARNING,
+                        Category::Warning,
+                        &format!(
+                            "{} = {value} is outside [0, 1]: clamped to {c} (paper eq. 1)",
+                            var.name
+                        ),
+                    );
                     status = FMI2_WARNING;
                 }
                 inputs.stimulation[i] = c;
@@ -306,15 +318,14 @@ impl Instance {
             InputSlot::ExtraInertia(j) => inputs.extra_inertia[j] = value,
         }
         if let Some(sim) = self
-            .core
             .sim
             .as_mut()
-            .filter(|_| self.core.state == State::StepComplete)
+            .filter(|_| self.state == State::StepComplete)
         {
             sim.set_inputs(&inputs)
                 .map_err(|e| FmiError::error(format!("{} = {value} refused: {e}", var.name)))?;
         } else {
-            let model = Arm26::new(self.core.config.params)
+            let model = Arm26::new(self.config.params)
                 .map_err(|e| FmiError::error(format!("invalid parameters: {e}")))?;
             if !model.inputs_admissible(&inputs) {
                 return Err(FmiError::error(format!(
@@ -322,16 +333,17 @@ impl Instance {
                     var.name
                 )));
             }
-            self.core.sim = None;
+            self.sim = None;
         }
-        self.core.inputs = inputs;
-        self.cache = None;
+        self.inputs = inputs;
         Ok(status)
     }
+}
 
+impl Instance {
     /// fmi2GetReal / fmi2GetBoolean for one variable.
     pub fn get(&mut self, vr: u32, ty: Type) -> Result<f64, FmiError> {
-        let Some(var) = variables::lookup(vr, ty) else {
+        let Some(var) = self.tables.lookup(vr, ty) else {
             return Err(FmiError::error(format!(
                 "unknown {ty:?} value reference {vr}"
             )));

@@ -289,9 +289,13 @@ fn scalar(v: &Variable) -> ScalarVariable {
     }
 }
 
-/// The description with a given GUID.
+/// The description with a given GUID (in-process: through [`variables::table`]).
 pub fn description_with_guid(guid: &str) -> ModelDescription {
-    let table = variables::table();
+    describe(variables::table(), guid)
+}
+
+/// The description of `table` with a given GUID.
+fn describe(table: &[Variable], guid: &str) -> ModelDescription {
     let index_of = |vr: u32| {
         table
             .iter()
@@ -368,22 +372,33 @@ fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
     })
 }
 
-/// The GUID of this build's interface.
+/// Characters of a GUID, `{8-4-4-4-12}` hex digits.
+const GUID_LEN: usize = 38;
+
+/// The GUID of this build's interface. fmi2Instantiate checks it, so it is cached as bytes
+/// in the static, not as a `String`: a heap block owned by a static would leak at every
+/// dlclose of the FMU binary. It is computed from the shared tables (freed with the last
+/// instance), not from the pinned [`variables::table`].
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| {
-        let body = to_xml(&description_with_guid(""));
+    static GUID: OnceLock<[u8; GUID_LEN]> = OnceLock::new();
+    let bytes = GUID.get_or_init(|| {
+        let body = to_xml(&describe(variables::Tables::shared().vars(), ""));
         let a = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
         let b = fnv1a(body.as_bytes(), 0x8422_2325_cbf2_9ce4);
-        format!(
+        let text = format!(
             "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
             a >> 32,
             (a >> 16) & 0xffff,
             a & 0xffff,
             b >> 48,
             b & 0xffff_ffff_ffff
-        )
-    })
+        );
+        // every field is masked to its width: always GUID_LEN ASCII characters
+        let mut g = [0; GUID_LEN];
+        g.copy_from_slice(text.as_bytes());
+        g
+    });
+    std::str::from_utf8(bytes).unwrap_or_default()
 }
 
 /// The complete `modelDescription.xml`.

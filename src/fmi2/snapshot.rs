@@ -8,7 +8,7 @@
 
 use super::instance::{Core, FmiError};
 use super::state_machine::State;
-use super::variables::{self, Access, Causality};
+use super::variables::{self, Access, Causality, Tables};
 use crate::model::{state, Arm26};
 use crate::simulation::SavedState;
 use crate::solver::Stats;
@@ -56,7 +56,7 @@ fn state_from(c: u8) -> Option<State> {
 }
 
 /// Serializes a core.
-pub fn serialize(core: &Core) -> Vec<u8> {
+pub fn serialize(core: &Core, tables: &Tables) -> Vec<u8> {
     let mut p = Vec::new();
     let f = |p: &mut Vec<u8>, v: f64| p.extend_from_slice(&v.to_le_bytes());
     p.push(state_code(core.state));
@@ -64,7 +64,7 @@ pub fn serialize(core: &Core) -> Vec<u8> {
     p.push(u8::from(core.stop_time.is_some()));
     f(&mut p, core.stop_time.unwrap_or(0.0));
     let mut cfg = core.config.clone();
-    for var in settings() {
+    for var in settings(tables) {
         f(
             &mut p,
             variables::read_setting(var, &mut cfg, &core.inputs).unwrap_or(f64::NAN),
@@ -101,8 +101,9 @@ pub fn serialize(core: &Core) -> Vec<u8> {
 }
 
 /// Parameters and inputs, the variables a snapshot stores.
-fn settings() -> impl Iterator<Item = &'static variables::Variable> {
-    variables::table()
+fn settings(tables: &Tables) -> impl Iterator<Item = &variables::Variable> {
+    tables
+        .vars()
         .iter()
         .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
 }
@@ -137,7 +138,7 @@ impl Reader<'_> {
 }
 
 /// Rebuilds a core from serialized bytes.
-pub fn deserialize(bytes: &[u8]) -> Result<Core, FmiError> {
+pub fn deserialize(bytes: &[u8], tables: &Tables) -> Result<Core, FmiError> {
     let bad = |what: &str| FmiError::error(format!("serialized FMU state rejected: {what}"));
     if bytes.len() < 28 || &bytes[..8] != MAGIC {
         return Err(bad("not an Arm26 FMU state (magic)"));
@@ -164,13 +165,13 @@ pub fn deserialize(bytes: &[u8]) -> Result<Core, FmiError> {
         return Err(bad("checksum mismatch (corrupt buffer)"));
     }
     let mut r = Reader { b: payload, at: 0 };
-    let mut core = Core::new();
+    let mut core = Core::new(tables);
     core.state = state_from(r.u8()?).ok_or_else(|| bad("unknown FMI state"))?;
     core.start_time = r.f64()?;
     let has_stop = r.u8()? != 0;
     let stop = r.f64()?;
     core.stop_time = has_stop.then_some(stop);
-    for var in settings() {
+    for var in settings(tables) {
         let v = r.f64()?;
         if !v.is_finite() {
             return Err(bad(&format!("{} = {v}", var.name)));

@@ -1,14 +1,25 @@
 //! The variable table of `Arm26.fmu`: every variable with its value reference, name,
 //! causality, variability, unit, range, start value and how it is read or written.
 //! fmi2Get*/fmi2Set*, `modelDescription.xml`, the documentation page and the FMU-state
-//! serialization are all derived from [`table`].
+//! serialization are all derived from it.
+//!
+//! Lifetime: the table is built on the heap (its names are `String`s), and a static that
+//! owned it would leak it at every `dlclose` of the FMU binary (nothing frees a static of
+//! an unloaded library: ≈ 140 KB per load/unload cycle). So the FMU entry points hold it
+//! through [`Tables::shared`]: one `Arc` shared by the live instances, registered in a
+//! `Weak` that gives the same table to every instance built while one lives; the last
+//! `fmi2FreeInstance` drops it and resets the registry, so nothing of it is left when the
+//! host unloads the library. [`table`] (`'static`) is for the in-process users that never
+//! get unloaded (modelDescription.xml, the documentation page, the header, the tests): it
+//! pins the shared table for the rest of the process, so no FMU entry point may call it.
 
 use super::vr::*;
 use crate::model::{
     ActivationParams, ArmParams, Evaluation, MtuParams, MuscleState, JOINT_NAMES, MUSCLE_NAMES,
     N_ELLIPSES, N_JOINTS, N_MUSCLES,
 };
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock, PoisonError, Weak};
 
 /// Configuration of an instance: everything a parameter can set.
 #[derive(Debug, Clone, PartialEq)]
@@ -813,23 +824,76 @@ fn build() -> Vec<Variable> {
     v
 }
 
-/// The table, in the order of `ModelVariables` (1-based XML index = position + 1).
-pub fn table() -> &'static [Variable] {
-    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-    TABLE.get_or_init(build)
+/// The variable table and its index by value reference.
+pub struct Tables {
+    /// The variables, in the order of `ModelVariables` (1-based XML index = position + 1).
+    vars: Vec<Variable>,
+    /// Position in `vars` by (value reference, is Boolean).
+    index: HashMap<(u32, bool), usize>,
 }
 
-/// Position in [`table`] of the variable with value reference `vr` and type `ty`.
-pub fn lookup(vr: u32, ty: Type) -> Option<&'static Variable> {
-    static INDEX: OnceLock<std::collections::HashMap<(u32, bool), usize>> = OnceLock::new();
-    let index = INDEX.get_or_init(|| {
-        table()
+/// The tables of the live holders (instances, a pinned in-process copy); empty (no
+/// allocation: `Weak::new`) when there are none.
+static LIVE: Mutex<Weak<Tables>> = Mutex::new(Weak::new());
+
+impl Tables {
+    fn build() -> Self {
+        let vars = build();
+        let index = vars
             .iter()
             .enumerate()
             .map(|(k, v)| ((v.vr, v.ty == Type::Boolean), k))
-            .collect()
-    });
-    index.get(&(vr, ty == Type::Boolean)).map(|&k| &table()[k])
+            .collect();
+        Self { vars, index }
+    }
+
+    /// The tables shared by every live holder, built if there is none. The last holder to
+    /// drop its `Arc` frees them (see the `Drop` impl). Never drop an `Arc<Tables>` while
+    /// holding `LIVE` (the drop locks it).
+    pub fn shared() -> Arc<Self> {
+        let mut live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some(t) = live.upgrade() {
+            return t;
+        }
+        let t = Arc::new(Self::build());
+        *live = Arc::downgrade(&t);
+        t
+    }
+
+    /// The variables, in the order of `ModelVariables` (1-based XML index = position + 1).
+    pub fn vars(&self) -> &[Variable] {
+        &self.vars
+    }
+
+    /// The variable with value reference `vr` and type `ty`.
+    #[inline]
+    pub fn lookup(&self, vr: u32, ty: Type) -> Option<&Variable> {
+        self.index
+            .get(&(vr, ty == Type::Boolean))
+            .map(|&k| &self.vars[k])
+    }
+}
+
+impl Drop for Tables {
+    /// Runs when the last `Arc` is dropped. The registry's `Weak` would keep the `Arc`'s
+    /// allocation alive (a leak at dlclose), so it is reset if it refers to these tables
+    /// (strong count 0: nobody can upgrade it any more); newer tables registered by another
+    /// thread meanwhile are left alone.
+    fn drop(&mut self) {
+        let mut live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
+        if live.strong_count() == 0 {
+            *live = Weak::new();
+        }
+    }
+}
+
+/// The table, in the order of `ModelVariables` (1-based XML index = position + 1), for the
+/// in-process users (modelDescription.xml, documentation, header, tests). It pins the
+/// shared tables for the life of the process: never call it from an FMU entry point (it
+/// would leak the table at every dlclose); they use the instance's [`Tables`].
+pub fn table() -> &'static [Variable] {
+    static PINNED: OnceLock<Arc<Tables>> = OnceLock::new();
+    PINNED.get_or_init(Tables::shared).vars()
 }
 
 /// Reads a parameter or input value from a configuration and input set.
@@ -889,11 +953,30 @@ mod tests {
         vrs.sort_unstable();
         vrs.dedup();
         assert_eq!(vrs.len(), t.len(), "duplicate value references");
+        let tables = Tables::shared();
         for v in t {
             assert_eq!(
-                lookup(v.vr, v.ty).map(|x| x.name.as_str()),
+                tables.lookup(v.vr, v.ty).map(|x| x.name.as_str()),
                 Some(v.name.as_str())
             );
+        }
+    }
+
+    #[test]
+    fn the_shared_tables_are_freed_with_their_last_holder() {
+        let a = Tables::shared();
+        let b = Tables::shared();
+        assert!(Arc::ptr_eq(&a, &b), "live holders share one table");
+        let probe = Arc::downgrade(&a);
+        drop((a, b));
+        match probe.upgrade() {
+            // a concurrent test's table() pinned them (for the rest of the process)
+            Some(t) => assert_eq!(t.vars().as_ptr(), table().as_ptr()),
+            None => {
+                // probe keeps the allocation, so its address cannot have been reused
+                let live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
+                assert!(!live.ptr_eq(&probe), "the registry still refers to them");
+            }
         }
     }
 
