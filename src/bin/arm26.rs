@@ -65,6 +65,10 @@ enum Command {
         /// A 16-setting grid instead of the full 540 (a quick look, or a test).
         #[arg(long)]
         quick: bool,
+        /// Replace axes of the grid: "u_des=0.1,0.2 duration=0.5" (u_des_dec as multiples
+        /// of u_des; axes: u_des u_des_dec robot_inertia start_deg duration).
+        #[arg(long)]
+        levels: Option<String>,
         /// Simulations of each open-loop Bayesian optimisation.
         #[arg(long, default_value_t = 30)]
         bayes_evals: usize,
@@ -113,9 +117,17 @@ fn main() {
             common,
             write,
             quick,
+            levels,
             bayes_evals,
             refine,
-        } => explore(&common, write, quick, bayes_evals, refine),
+        } => explore(
+            &common,
+            write,
+            quick,
+            levels.as_deref(),
+            bayes_evals,
+            refine,
+        ),
         Command::Sensitivity { common } => sensitivity(&common),
         Command::Calibrate {
             common,
@@ -261,6 +273,7 @@ fn explore(
     common: &Common,
     write: bool,
     quick: bool,
+    levels: Option<&str>,
     bayes_evals: usize,
     refine: usize,
 ) -> Result<(), String> {
@@ -269,8 +282,9 @@ fn explore(
         return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
     }
     let start = std::time::Instant::now();
-    let (fmu, params) = load(common)?;
-    let grid = if quick {
+    let grid = if let Some(l) = levels {
+        explore::Grid::with_levels(l)?
+    } else if quick {
         explore::Grid {
             levels: [
                 vec![0.1, 0.2],
@@ -283,6 +297,7 @@ fn explore(
     } else {
         explore::Grid::standard()
     };
+    let (fmu, params) = load(common)?;
     let budget = openloop::FitBudget {
         bayes: bayes_evals,
         polish: 15,

@@ -123,6 +123,35 @@ impl Grid {
         }
     }
 
+    /// The standard grid with some axes replaced: `spec` is a space-separated list of
+    /// `axis=v1,v2,…` (axes as in [`AXES`]; u_des_dec as multiples of u_des). Errors name
+    /// the bad item.
+    pub fn with_levels(spec: &str) -> Result<Self, String> {
+        let mut g = Self::standard();
+        for item in spec.split_whitespace() {
+            let (axis, values) = item
+                .split_once('=')
+                .ok_or_else(|| format!("--levels {item:?}: expected axis=v1,v2,…"))?;
+            let k = AXES.iter().position(|a| *a == axis).ok_or_else(|| {
+                format!("--levels {item:?}: unknown axis {axis:?}, one of {AXES:?}")
+            })?;
+            let v = values
+                .split(',')
+                .map(|x| {
+                    x.trim()
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|v| v.is_finite() && *v >= 0.0)
+                        .ok_or_else(|| {
+                            format!("--levels {item:?}: {x:?} is not a finite number ≥ 0")
+                        })
+                })
+                .collect::<Result<Vec<f64>, String>>()?;
+            g.levels[k] = v;
+        }
+        Ok(g)
+    }
+
     /// Number of settings.
     pub fn len(&self) -> usize {
         self.levels.iter().map(Vec::len).product()
@@ -457,4 +486,54 @@ pub fn top_axes(influence: &[f64; 5]) -> (usize, usize) {
     let mut order = [0usize, 1, 2, 3, 4];
     order.sort_by(|&a, &b| influence[b].total_cmp(&influence[a]));
     (order[0], order[1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_standard_grid_has_540_settings_each_once() {
+        let g = Grid::standard();
+        assert_eq!(g.len(), 540);
+        let s = g.settings();
+        assert_eq!(s.len(), 540);
+        // u_des_dec is relative to u_des
+        assert!(s
+            .iter()
+            .all(|(i, x)| x.u_des_dec == g.levels[1][i[1]] * x.u_des));
+        let mut idx: Vec<[usize; 5]> = s.iter().map(|(i, _)| *i).collect();
+        idx.sort();
+        idx.dedup();
+        assert_eq!(idx.len(), 540);
+    }
+
+    #[test]
+    fn levels_replace_axes_and_bad_items_are_named() {
+        let g = Grid::with_levels("u_des=0.1,0.2 duration=0.5").expect("levels");
+        assert_eq!(g.levels[0], vec![0.1, 0.2]);
+        assert_eq!(g.levels[4], vec![0.5]);
+        assert_eq!(g.levels[2], Grid::standard().levels[2]);
+        assert!(Grid::with_levels("u_dse=0.1")
+            .unwrap_err()
+            .contains("unknown axis \"u_dse\""));
+        assert!(Grid::with_levels("u_des=0.1,x")
+            .unwrap_err()
+            .contains("\"x\" is not"));
+        assert!(Grid::with_levels("u_des")
+            .unwrap_err()
+            .contains("expected axis="));
+    }
+
+    #[test]
+    fn neighbours_lie_halfway_to_the_next_levels() {
+        let g = Grid::standard();
+        let (i, s) = g.settings()[0];
+        let n = neighbours(&g, &s, i);
+        // at the lowest corner only the upward neighbours exist: one per axis
+        assert_eq!(n.len(), 5);
+        assert!((n[0].u_des - 0.075).abs() < 1e-12);
+        // u_des_dec halfway between 0.5 and 1 times u_des
+        assert!((n[1].u_des_dec - 0.75 * s.u_des).abs() < 1e-12);
+    }
 }
