@@ -236,9 +236,8 @@ fn eight_threads_by_eight_instances_are_bit_identical_to_serial() {
 
 /// Loading and unloading the FMU (`Fmu::load` … drop: unzip, dlopen and dlclose of a fresh
 /// copy of the binary, one instance and one run per cycle) must not grow the heap either.
-/// Today every cycle leaks ≈ 140 KB: the FMU binary's lazily built static tables (the
-/// variable table, its index) are heap blocks that nothing frees when the library is
-/// unloaded (valgrind: "definitely lost", allocated under the first fmi2Instantiate).
+/// (Until 7e4866a every cycle leaked ≈ 140 KB: the FMU binary's lazily built static tables
+/// were heap blocks nothing freed at dlclose; now they live as long as an instance does.)
 #[test]
 fn loading_and_unloading_the_fmu_leaks_nothing() {
     let _g = lock();

@@ -196,14 +196,8 @@ fn rust_side_payload() {
         .is_err());
     b.terminate().expect("terminate");
     drop((a, b));
-    // Keep the binary loaded to the end: its static tables are still referenced then
-    // (reachable), whereas after dlclose valgrind rightly calls them definitely lost, the
-    // leak of tests/soak_threads.rs::loading_and_unloading_the_fmu_leaks_nothing (ignored,
-    // a known bug). The unpacked directory goes now, as the drop would remove it.
-    std::fs::remove_dir_all(fmu.dir()).expect("remove the unpacked FMU");
-    static KEEP: std::sync::OnceLock<std::sync::Arc<arm26::master::Fmu>> =
-        std::sync::OnceLock::new();
-    KEEP.set(fmu).expect("once");
+    // and unload it: nothing the FMU allocated may outlive its last instance and dlclose
+    drop(fmu);
 }
 
 #[test]
