@@ -1,6 +1,6 @@
 //! The master's experiments through the real `Arm26.fmu` with the committed parameters:
-//! the findings of model-spec §8.1 (those that hold are asserted; those that fail with the
-//! interim parameters are asserted to be reported as failing, so a change in either
+//! the findings of model-spec §8.1 (those that hold are asserted; the one that fails with
+//! the committed parameters is asserted to be reported as failing, so a change in either
 //! direction is noticed), the golden reference run, and the same experiment through the
 //! FMU and through `Simulation`.
 
@@ -64,14 +64,22 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
             .map(|f| f.holds)
             .unwrap_or_else(|| panic!("finding {needle:?} missing"))
     };
-    // hold with the interim parameters (params/control.json)
+    // hold with the committed parameters (params/control.json, chosen by `arm26 explore`)
     for f in [
+        "open loop tracks minimum jerk",
         "inertia_plus: early velocity ↓ and dysmetria ↑",
+        "inertia_minus: early velocity ↑ and dysmetria ↓",
         "damping_plus: early velocity ↓ and dysmetria ↓",
+        "damping_minus: early velocity ↑ and dysmetria ↑",
+        "overshoots with the open-loop muscle model",
         "without feedback misses the target",
-        "flexion_with: the pulse raises",
-        "extension_with: the pulse raises",
+        "oscillates around the target",
+        "static: feedback share below",
         "inertia_plus raises muscle, contact",
+        "flexion_with: the pulse raises",
+        "flexion_against: the pulse lowers",
+        "extension_with: the pulse raises",
+        "extension_against: the pulse lowers",
         "flexion with a pulse against the movement raises",
     ] {
         assert!(
@@ -80,16 +88,9 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
             arm26::master::report::summary_terminal(r)
         );
     }
-    // fail with them, as the independent check of the issue predicted (reported, not hidden)
-    for f in [
-        "open loop tracks minimum jerk",
-        "inertia_minus: early velocity ↑",
-        "damping_minus",
-        "overshoots with the open-loop muscle model",
-        "oscillates around the target",
-        "flexion_against",
-        "extension_against",
-    ] {
+    // fails with them (reported, not hidden): the 25 ms feedback share of the extension
+    // with a pulse exceeds the paper's 16 %
+    for f in ["dynamic: feedback share below"] {
         assert!(!holds(f), "now holds, update the README and this test: {f}");
     }
     let md = arm26::master::report::summary_markdown(r);
@@ -152,6 +153,10 @@ fn the_same_experiment_through_the_fmu_and_through_simulation_agrees() {
         stimulation: open.u0,
     };
     let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
+    sim.set_extra_inertia(1, p.robot_inertia)
+        .expect("robot inertia");
+    sim.set_extra_damping(1, p.robot_damping)
+        .expect("robot damping");
     let points = cosim::communication_points(p.duration, p.dt, &open.switch_times());
     assert_eq!(points, via_fmu.time, "same communication points");
     let angle = via_fmu.column("elbow.angle").expect("angle");

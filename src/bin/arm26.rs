@@ -300,7 +300,7 @@ fn explore(
     let (fmu, params) = load(common)?;
     let budget = openloop::FitBudget {
         bayes: bayes_evals,
-        polish: 15,
+        polish: 10,
         ..openloop::FitBudget::default()
     };
     let bar = indicatif::ProgressBar::new(grid.len() as u64);

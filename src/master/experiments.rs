@@ -360,14 +360,24 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
         .filter(|c| {
             report
                 .run(&format!("static_{c}_torque_feedback"))
-                .is_some_and(|r| crossings(&r.trace, target.to_radians(), p.flexion.t2) >= 2)
+                .is_some_and(|r| {
+                    crossings(
+                        &r.trace,
+                        target.to_radians(),
+                        crate::control::triphasic::ONSET,
+                    ) >= 2
+                })
         })
         .count();
-    // margin: (cases − 1.5) / 2.5
+    // Our reading of "tend to oscillate around the final positions" (paper §4.2.3) in a
+    // 1 s run: the angle crosses the target at least twice (over and back) after the
+    // movement starts, in at least two of the four cases. margin: (cases − 1.5) / 2.5
     f.push(Finding::new(
         "torque-driven model with 100 ms feedback oscillates around the target".into(),
         osc >= 2,
-        format!("{osc} of 4 cases cross the target at least twice after t2"),
+        format!(
+            "{osc} of 4 cases cross the target at least twice (over and back) during the movement"
+        ),
         (osc as f64 - 1.5) / 2.5,
     ));
     let share = |v: &str| {

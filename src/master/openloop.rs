@@ -11,8 +11,9 @@
 //!    [0, t2].
 //!
 //! Departures: the paper writes the equilibrium sum without the square (spec §9: the squared
-//! reading); after the Bayesian optimisation a short pattern search polishes the best point
-//! (the surrogate locates the basin, the local search its floor; both are reported).
+//! reading); after the Bayesian optimisation short pattern searches polish the best point of
+//! each of up to three distinct basins it found (the surrogate locates the basins, the local
+//! searches their floors; both results are reported).
 
 use super::cosim::{self, MasterError, RunSpec, StaticProbe};
 use super::importer::Fmu;
@@ -239,7 +240,8 @@ pub fn tracking_rms(trace: &Trace, plan: &MinJerk, t2: f64, dt: f64) -> f64 {
 pub struct FitBudget {
     /// Simulations of the Bayesian optimisation (initial design included).
     pub bayes: usize,
-    /// Simulations of the polishing pattern search afterwards (0: none).
+    /// Simulations of each polishing pattern search afterwards (0: none); one from the
+    /// best point of each of up to three distinct basins the BO found.
     pub polish: usize,
     /// Seed of the optimiser's random initial design and candidates.
     pub seed: u64,
@@ -266,7 +268,8 @@ pub struct OpenLoopFit {
     pub rms: f64,
     /// RMS after the Bayesian optimisation alone [rad].
     pub rms_bayes: f64,
-    /// Simulations made (Bayesian optimisation, polish).
+    /// Simulations made (Bayesian optimisation, polish: up to three pattern searches of the
+    /// polish budget each).
     pub simulations: (usize, usize),
     /// Why the Bayesian optimisation stopped.
     pub stop: String,
@@ -333,18 +336,47 @@ pub fn fit_open_loop(
     let bo = optim::bayes_minimize(cost, &bounds, &opts).map_err(unwrap)?;
     let n_points = |s: f64| s / ((m.t2 / p.dt).round() + 1.0);
     let rms_bayes = n_points(bo.f).sqrt();
-    let (x, f, polish) = if budget.polish > 0 {
+    // polish from the best BO point of each of up to three distinct basins (points at
+    // least 0.1 apart in coordinates scaled to the bounds): the cost has several valleys
+    let scaled = |x: &[f64]| -> Vec<f64> {
+        x.iter()
+            .zip(&bounds)
+            .map(|(v, (lo, hi))| (v - lo) / (hi - lo))
+            .collect()
+    };
+    let mut ranked: Vec<&(Vec<f64>, f64)> =
+        bo.history.iter().filter(|(_, f)| f.is_finite()).collect();
+    ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let mut seeds: Vec<Vec<f64>> = Vec::new();
+    for (x, _) in ranked {
+        let u = scaled(x);
+        let far = seeds.iter().all(|s| {
+            let v = scaled(s);
+            u.iter().zip(&v).map(|(a, b)| (a - b).powi(2)).sum::<f64>() > 0.01
+        });
+        if far {
+            seeds.push(x.clone());
+        }
+        if seeds.len() == 3 {
+            break;
+        }
+    }
+    let (mut x, mut f, mut polish) = (bo.x.clone(), bo.f, 0);
+    if budget.polish > 0 {
         let po = PatternOptions {
             initial_mesh: 0.02,
             min_mesh: 1e-4,
             max_evals: budget.polish,
             ..PatternOptions::default()
         };
-        let r = optim::pattern_search(cost, &bo.x, &bounds, &po).map_err(unwrap)?;
-        (r.x, r.f, r.evaluations)
-    } else {
-        (bo.x.clone(), bo.f, 0)
-    };
+        for s in &seeds {
+            let r = optim::pattern_search(cost, s, &bounds, &po).map_err(unwrap)?;
+            polish += r.evaluations;
+            if r.f < f {
+                (x, f) = (r.x, r.f);
+            }
+        }
+    }
     Ok(OpenLoopFit {
         u_acc: x[0],
         t1: x[1],

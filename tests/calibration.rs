@@ -1,0 +1,159 @@
+//! The calibration of issue 5 through the real `Arm26.fmu`: the equilibria hold the arm
+//! still, the Bayesian-optimised open loop tracks minimum jerk, the twin experiment
+//! recovers known reflex gains, an impossible posture fails clearly, and one `explore`
+//! setting scores its findings.
+
+mod common;
+use arm26::master::calibrate::{self, ReflexSearch};
+use arm26::master::cosim::{self, RunSpec};
+use arm26::master::explore::{self, Setting};
+use arm26::master::openloop::{self, FitBudget};
+use arm26::master::params::ControlParams;
+
+fn params() -> ControlParams {
+    ControlParams::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/params/control.json"
+    )))
+    .unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn the_equilibria_hold_the_arm_still_for_one_second() {
+    let fmu = common::load_fmu();
+    let p = params();
+    for (name, m) in [
+        ("flexion", &p.flexion),
+        ("flexion_dynamic", &p.flexion_dynamic),
+        ("extension_dynamic", &p.extension_dynamic),
+    ] {
+        let e = openloop::equilibria(&fmu, m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            e.residuals.iter().all(|r| *r <= 1e-9),
+            "{name}: residuals {:?}",
+            e.residuals
+        );
+        for (posture, u, angle) in [
+            ("start", e.u0, m.start_deg),
+            ("final", e.u_final, m.end_deg),
+        ] {
+            // a pattern that holds u throughout: no muscle takes part in the movement
+            let mut hold = openloop::pattern(m, &e);
+            (hold.u0, hold.u_dec, hold.u_final) = (u, u, u);
+            hold.involved = [false; 6];
+            let spec = RunSpec {
+                open_loop: Some(hold),
+                start_angle: angle.to_radians(),
+                ..calibrate::movement_spec(&p, m, hold, "hold")
+            };
+            let r = cosim::run(&fmu, &spec).unwrap_or_else(|e| panic!("{e}"));
+            let th = r.trace.column("elbow.angle").expect("angle");
+            let drift = th
+                .iter()
+                .map(|x| (x - angle.to_radians()).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                drift <= 1e-4,
+                "{name} {posture}: drift {drift:e} rad over 1 s"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_bayesian_optimised_open_loop_tracks_minimum_jerk() {
+    let fmu = common::load_fmu();
+    let p = params();
+    // from a start far from the committed optimum
+    let mut m = p.flexion;
+    m.u_acc = 0.3;
+    m.t1 = 0.6;
+    let fit = openloop::fit_open_loop(&fmu, &p, &m, &FitBudget::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        fit.rms.to_degrees() <= 1.0,
+        "RMS {:.3}° (u_acc {}, t1 {})",
+        fit.rms.to_degrees(),
+        fit.u_acc,
+        fit.t1
+    );
+    assert!(
+        fit.t1 < m.t2 - 0.05,
+        "no braking phase: t1 {} vs t2 {}",
+        fit.t1,
+        m.t2
+    );
+    assert!(fit.simulations.0 <= FitBudget::default().bayes);
+}
+
+#[test]
+fn the_twin_experiment_recovers_known_reflex_gains_within_5_percent() {
+    let fmu = common::load_fmu();
+    let mut truth = params();
+    truth.reflex.kp = 0.5;
+    truth.reflex.kd = 0.05;
+    let udd = truth.flexion.u_des_dec;
+    // targets: the model's own closed-loop deltas, each mean moved by up to ±1 % (seeded),
+    // SD 10 % of the mean + 0.1
+    let targets =
+        calibrate::twin_targets(&fmu, &truth, 0.01, 0.1, 0.1, 7).unwrap_or_else(|e| panic!("{e}"));
+    let mut start = truth.clone();
+    start.reflex.kp = 0.3;
+    start.reflex.kd = 0.03;
+    for m in [
+        &mut start.flexion,
+        &mut start.flexion_dynamic,
+        &mut start.extension_dynamic,
+    ] {
+        m.u_des_dec = 1.1 * udd;
+    }
+    let r = calibrate::fit_reflex(&fmu, &start, &targets, &ReflexSearch::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    for (what, got, want) in [
+        ("kp", r.kp, 0.5),
+        ("kd", r.kd, 0.05),
+        ("u_des_dec", r.u_des_dec, udd),
+    ] {
+        assert!(
+            (got - want).abs() <= 0.05 * want,
+            "{what}: recovered {got}, truth {want} ({r:?})"
+        );
+    }
+    assert!(r.cost < 0.1, "eq. 5 at the optimum {}", r.cost);
+}
+
+#[test]
+fn an_impossible_posture_fails_clearly() {
+    let fmu = common::load_fmu();
+    let p = params();
+    let e = openloop::equilibrium(&fmu, 60f64.to_radians(), p.flexion.u_des, 0.005, 80.0, 0.0)
+        .expect_err("80 N m cannot be balanced");
+    let text = e.to_string();
+    assert!(
+        text.contains("no feasible equilibrium at 60.0°") && text.contains("80 N m"),
+        "{text}"
+    );
+}
+
+#[test]
+fn one_explore_setting_runs_the_whole_pipeline_and_scores_it() {
+    let fmu = common::load_fmu();
+    let p = params();
+    let budget = FitBudget {
+        bayes: 20,
+        polish: 10,
+        ..FitBudget::default()
+    };
+    let o = explore::evaluate(&fmu, &p, Setting::of(&p), None, &budget);
+    assert!(o.error.is_none(), "{:?}", o.error);
+    assert_eq!(o.findings.len(), 17);
+    assert_eq!(o.holds, o.findings.iter().filter(|f| f.holds).count());
+    let mean = o.findings.iter().map(|f| f.margin).sum::<f64>() / 17.0;
+    assert!((o.score - (o.holds as f64 + 0.5 * mean)).abs() < 1e-12);
+    assert!(o.findings.iter().all(|f| (-1.0..=1.0).contains(&f.margin)));
+    // every margin is signed like its verdict
+    for f in &o.findings {
+        assert_eq!(f.holds, f.margin > 0.0, "{}: margin {}", f.name, f.margin);
+    }
+    assert!(o.simulations > 45);
+}
