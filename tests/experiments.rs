@@ -90,9 +90,8 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
     }
     // fails with them (reported, not hidden): the 25 ms feedback share of the extension
     // with a pulse exceeds the paper's 16 %
-    for f in ["dynamic: feedback share below"] {
-        assert!(!holds(f), "now holds, update the README and this test: {f}");
-    }
+    let f = "dynamic: feedback share below";
+    assert!(!holds(f), "now holds, update the README and this test: {f}");
     let md = arm26::master::report::summary_markdown(r);
     assert!(md.contains("| finding | holds | detail |") && md.contains("**no**"));
 }
