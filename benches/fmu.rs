@@ -5,27 +5,16 @@
 //! output through `evaluate()` each step (what fmi2GetReal of any output costs) and reading
 //! the elbow angle straight from the state.
 
+mod support;
+
 use arm26::fmi2::vr::*;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;
 use arm26::simulation::Simulation;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
-fn package() -> std::path::PathBuf {
-    let out = std::env::temp_dir().join(format!("arm26-bench-{}.fmu", std::process::id()));
-    let ok = std::process::Command::new(env!("CARGO_BIN_EXE_arm26-fmu"))
-        .arg("--out")
-        .arg(&out)
-        .stdout(std::process::Stdio::null())
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    assert!(ok, "packaging Arm26.fmu failed");
-    out
-}
-
 fn benches(c: &mut Criterion) {
-    let fmu = arm26::master::Fmu::load(package()).unwrap_or_else(|e| panic!("{e}"));
+    let fmu = arm26::master::Fmu::load(support::package("bench")).unwrap_or_else(|e| panic!("{e}"));
     let stim: Vec<u32> = (0..6).map(|k| ARM26_VR_STIMULATION + k).collect();
     let elbow = [ARM26_VR_ANGLE + 1];
     let schedule: Vec<[f64; 6]> = (0..1000)

@@ -285,15 +285,7 @@ fn explore(
     let grid = if let Some(l) = levels {
         explore::Grid::with_levels(l)?
     } else if quick {
-        explore::Grid {
-            levels: [
-                vec![0.1, 0.2],
-                vec![1.0, 2.0],
-                vec![0.0, 0.06],
-                vec![60.0],
-                vec![0.4, 0.5],
-            ],
-        }
+        explore::Grid::quick()
     } else {
         explore::Grid::standard()
     };

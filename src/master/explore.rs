@@ -123,6 +123,20 @@ impl Grid {
         }
     }
 
+    /// A 16-setting look (`arm26 explore --quick`, the calibration benchmark): u_des 0.1,
+    /// 0.2; u_des,dec 1 and 2 × u_des; robot inertia 0 and 0.06 kg m²; 60°; 0.4 and 0.5 s.
+    pub fn quick() -> Self {
+        Self {
+            levels: [
+                vec![0.1, 0.2],
+                vec![1.0, 2.0],
+                vec![0.0, 0.06],
+                vec![60.0],
+                vec![0.4, 0.5],
+            ],
+        }
+    }
+
     /// The standard grid with some axes replaced: `spec` is a space-separated list of
     /// `axis=v1,v2,…` (axes as in [`AXES`]; u_des_dec as multiples of u_des). Errors name
     /// the bad item.
