@@ -117,7 +117,7 @@ pub fn write(x: &Exploration, dir: &Path, wall_seconds: f64) -> Result<String, S
     };
     let (rows, columns) = (label(a), label(b));
     let title = format!(
-        "explore: best score over the other assumptions, by {} and {}",
+        "Best score by {} and {}",
         AXES[a], AXES[b]
     );
     let (xl, yl) = (

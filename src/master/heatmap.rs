@@ -70,7 +70,7 @@ pub fn heatmap_figure(stem: &Path, map: &HeatMap<'_>) -> Result<(), FigureError>
         });
     }
     let size = (
-        (260 + 110 * map.columns.len()).clamp(700, 1800) as u32,
+        (260 + 110 * map.columns.len()).clamp(900, 1800) as u32,
         (220 + 70 * map.rows.len()).clamp(500, 1400) as u32,
     );
     figures::render(stem, size, |r| draw(r, map), |r| draw(r, map))
