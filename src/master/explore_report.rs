@@ -116,10 +116,7 @@ pub fn write(x: &Exploration, dir: &Path, wall_seconds: f64) -> Result<String, S
             .collect()
     };
     let (rows, columns) = (label(a), label(b));
-    let title = format!(
-        "Best score by {} and {}",
-        AXES[a], AXES[b]
-    );
+    let title = format!("Best score by {} and {}", AXES[a], AXES[b]);
     let (xl, yl) = (
         format!("{} [{}]", AXES[b], UNITS[b]),
         format!("{} [{}]", AXES[a], UNITS[a]),
