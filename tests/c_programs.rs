@@ -4,58 +4,21 @@
 //! binary of the real `Arm26.fmu`, and run.
 
 mod common;
-use std::path::{Path, PathBuf};
+use common::c_build;
 use std::process::Command;
 
-/// A directory with `libarm26.so` = the FMU's `binaries/linux64/Arm26.so`.
-fn lib_dir(tag: &str) -> PathBuf {
-    let fmu = common::load_fmu();
-    let dir =
-        PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("c-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
-    std::fs::copy(
-        fmu.dir().join("binaries/linux64/Arm26.so"),
-        dir.join("libarm26.so"),
-    )
-    .expect("copy");
-    dir
-}
-
-fn build(src: &str, lib: &Path, exe: &Path) {
-    let root = env!("CARGO_MANIFEST_DIR");
-    let out = Command::new("cc")
-        .args([
-            "-std=c11",
-            "-Wall",
-            "-Wextra",
-            "-Wpedantic",
-            "-Werror",
-            "-fsanitize=address,undefined",
-            "-fno-omit-frame-pointer",
-            "-g",
-        ])
-        .arg(format!("-I{root}/include"))
-        .arg(format!("-I{root}/include/fmi2"))
-        .arg(format!("{root}/{src}"))
-        .arg(format!("-L{}", lib.display()))
-        .arg("-larm26")
-        .arg(format!("-Wl,-rpath,{}", lib.display()))
-        .arg("-o")
-        .arg(exe)
-        .output()
-        .expect("cc");
-    assert!(
-        out.status.success(),
-        "compiling {src} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
+/// ASan and UBSan on the C side.
+const SANITIZED: &[&str] = &[
+    "-fsanitize=address,undefined",
+    "-fno-omit-frame-pointer",
+    "-g",
+];
 
 #[test]
 fn exported_signatures_match_the_official_fmi2_types() {
-    let lib = lib_dir("abi");
+    let lib = c_build::lib_dir("c-abi");
     let exe = lib.join("abi_types");
-    build("tests/c/abi_types.c", &lib, &exe);
+    c_build::build("tests/c/abi_types.c", &lib, &exe, SANITIZED);
     let out = Command::new(&exe)
         .env("ASAN_OPTIONS", "detect_leaks=1")
         .output()
@@ -70,9 +33,9 @@ fn exported_signatures_match_the_official_fmi2_types() {
 
 #[test]
 fn the_c_example_runs_the_reference_flexion_under_the_sanitizers() {
-    let lib = lib_dir("example");
+    let lib = c_build::lib_dir("c-example");
     let exe = lib.join("reference_flexion");
-    build("examples/c/reference_flexion.c", &lib, &exe);
+    c_build::build("examples/c/reference_flexion.c", &lib, &exe, SANITIZED);
     let csv = lib.join("flexion.csv");
     let out = Command::new(&exe)
         .arg(&csv)

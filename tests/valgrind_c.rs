@@ -19,7 +19,8 @@
 
 mod common;
 use arm26::fmi2::vr::*;
-use std::path::{Path, PathBuf};
+use common::c_build;
+use std::path::PathBuf;
 use std::process::{Command, Output};
 
 const VALGRIND_ARGS: [&str; 5] = [
@@ -77,56 +78,12 @@ fn assert_clean(what: &str, out: &Output) {
     }
 }
 
-/// A directory with `libarm26.so` = the FMU's `binaries/linux64/Arm26.so`.
-fn lib_dir(tag: &str) -> PathBuf {
-    let fmu = common::load_fmu();
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("valgrind-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
-    std::fs::copy(
-        fmu.dir().join("binaries/linux64/Arm26.so"),
-        dir.join("libarm26.so"),
-    )
-    .expect("copy");
-    dir
-}
-
-/// Builds a C source of the repository as tests/c_programs.rs does, minus the sanitizers.
-fn build(src: &str, lib: &Path, exe: &Path) {
-    let root = env!("CARGO_MANIFEST_DIR");
-    let out = Command::new("cc")
-        .args([
-            "-std=c11",
-            "-Wall",
-            "-Wextra",
-            "-Wpedantic",
-            "-Werror",
-            "-g",
-            "-O1",
-        ])
-        .arg(format!("-I{root}/include"))
-        .arg(format!("-I{root}/include/fmi2"))
-        .arg(format!("{root}/{src}"))
-        .arg(format!("-L{}", lib.display()))
-        .arg("-larm26")
-        .arg(format!("-Wl,-rpath,{}", lib.display()))
-        .arg("-o")
-        .arg(exe)
-        .output()
-        .expect("cc");
-    assert!(
-        out.status.success(),
-        "compiling {src} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
 #[test]
 fn the_c_example_is_valgrind_clean() {
     require_valgrind();
-    let lib = lib_dir("c");
+    let lib = c_build::lib_dir("valgrind-c");
     let exe = lib.join("reference_flexion");
-    build("examples/c/reference_flexion.c", &lib, &exe);
+    c_build::build("examples/c/reference_flexion.c", &lib, &exe, &["-g", "-O1"]);
     let csv = lib.join("flexion.csv");
     let out = valgrind(&[exe.as_os_str(), csv.as_os_str()]);
     assert_clean("examples/c/reference_flexion.c", &out);

@@ -19,7 +19,7 @@
 //! (paper §2.3). A perturbed run the integrator gives up on (a runaway) costs
 //! [`FAILED_CASE_COST`] for its case.
 
-use super::cosim::{self, MasterError, RunResult, RunSpec, SpindleReference};
+use super::cosim::{self, MasterError, RunResult, SpindleReference};
 use super::criteria;
 use super::importer::Fmu;
 use super::openloop::{self, Equilibria, FitBudget, OpenLoopFit};
@@ -37,22 +37,7 @@ pub const FAILED_CASE_COST: f64 = 1e4;
 /// order), perturbed minus reference; NaN where a run failed or a criterion is undefined.
 pub type Deltas = [(f64, f64); 4];
 
-/// The run specification of a movement with its open loop (no perturbation, no feedback).
-pub fn movement_spec(p: &ControlParams, m: &Movement, open: Triphasic, name: &str) -> RunSpec {
-    RunSpec {
-        name: name.into(),
-        start_angle: m.start_deg.to_radians(),
-        open_loop: Some(open),
-        reflex: None,
-        torque_drive: None,
-        extra_inertia: p.robot_inertia,
-        extra_damping: p.robot_damping,
-        constant_torque: m.constant_torque,
-        impulse: None,
-        duration: p.duration,
-        dt: p.dt,
-    }
-}
+pub use super::openloop::movement_spec;
 
 /// The unperturbed reference run of the flexion with `open` and the four static cases
 /// with the spindle reflex at `delay` (None: open loop), run in parallel. Returns the

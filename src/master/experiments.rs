@@ -105,19 +105,7 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn spec(&self, name: &str, m: &Movement, open: Triphasic) -> RunSpec {
-        RunSpec {
-            name: name.into(),
-            start_angle: m.start_deg.to_radians(),
-            open_loop: Some(open),
-            reflex: None,
-            torque_drive: None,
-            extra_inertia: self.p.robot_inertia,
-            extra_damping: self.p.robot_damping,
-            constant_torque: m.constant_torque,
-            impulse: None,
-            duration: self.p.duration,
-            dt: self.p.dt,
-        }
+        super::openloop::movement_spec(self.p, m, open, name)
     }
 
     fn joint_pd(&self) -> JointPd {

@@ -235,6 +235,24 @@ pub fn tracking_rms(trace: &Trace, plan: &MinJerk, t2: f64, dt: f64) -> f64 {
     }
 }
 
+/// The run specification of a movement with its open loop (no perturbation, no feedback;
+/// the robot's inertia and damping, the movement's constant torque, the run's duration).
+pub fn movement_spec(p: &ControlParams, m: &Movement, open: Triphasic, name: &str) -> RunSpec {
+    RunSpec {
+        name: name.into(),
+        start_angle: m.start_deg.to_radians(),
+        open_loop: Some(open),
+        reflex: None,
+        torque_drive: None,
+        extra_inertia: p.robot_inertia,
+        extra_damping: p.robot_damping,
+        constant_torque: m.constant_torque,
+        impulse: None,
+        duration: p.duration,
+        dt: p.dt,
+    }
+}
+
 /// Budget of the open-loop fit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FitBudget {
@@ -301,17 +319,8 @@ pub fn fit_open_loop(
         open.u_acc = x[0];
         open.t1 = x[1];
         let spec = RunSpec {
-            name: "fit".into(),
-            start_angle: m.start_deg.to_radians(),
-            open_loop: Some(open),
-            reflex: None,
-            torque_drive: None,
-            extra_inertia: p.robot_inertia,
-            extra_damping: p.robot_damping,
-            constant_torque: m.constant_torque,
-            impulse: None,
             duration: m.t2,
-            dt: p.dt,
+            ..movement_spec(p, m, open, "fit")
         };
         match cosim::run(fmu, &spec) {
             Ok(r) => Ok(tracking_error(&r.trace, &plan, m.t2, p.dt).0),

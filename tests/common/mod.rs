@@ -3,6 +3,8 @@
 //! README) and a minimal CSV reader for it.
 #![allow(dead_code)]
 
+pub mod c_build;
+
 use std::collections::HashMap;
 use std::path::PathBuf;
 
