@@ -135,24 +135,32 @@ fn the_archive_holds_description_binary_and_documentation() {
     }
 }
 
-fn unpacked_binary() -> std::path::PathBuf {
+/// A copy of the packaged binary, named per caller: the tests of this file run on parallel
+/// threads of one process, and a shared name let one test truncate the copy while the
+/// other's `nm` read it (an empty symbol list on a CI run).
+fn unpacked_binary(tag: &str) -> std::path::PathBuf {
     let fmu = common::load_fmu();
     let so = fmu.dir().join("binaries/linux64/Arm26.so");
     // keep a copy: the unpack directory goes with `fmu`
     let copy = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join(format!("Arm26-{}.so", std::process::id()));
+        .join(format!("Arm26-{}-{tag}.so", std::process::id()));
     std::fs::copy(&so, &copy).expect("copy");
     copy
 }
 
 #[test]
 fn binary_exports_exactly_the_34_fmi2_functions() {
-    let so = unpacked_binary();
+    let so = unpacked_binary("nm");
     let out = std::process::Command::new("nm")
         .args(["-D", "--defined-only"])
         .arg(&so)
         .output()
         .expect("nm (binutils)");
+    assert!(
+        out.status.success(),
+        "nm failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     let mut syms: Vec<&str> = text
         .lines()
@@ -202,12 +210,18 @@ fn binary_exports_exactly_the_34_fmi2_functions() {
 
 #[test]
 fn binary_depends_on_system_libraries_only() {
-    let so = unpacked_binary();
+    let so = unpacked_binary("ldd");
     let out = std::process::Command::new("ldd")
         .arg(&so)
         .output()
         .expect("ldd");
+    assert!(
+        out.status.success(),
+        "ldd failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("libc.so"), "ldd lists no libc:\n{text}");
     for line in text.lines() {
         let lib = line.split_whitespace().next().unwrap_or("");
         let ok = [
@@ -227,6 +241,11 @@ fn binary_depends_on_system_libraries_only() {
         .arg(&so)
         .output()
         .expect("objdump");
+    assert!(
+        out.status.success(),
+        "objdump failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     let mut versions: Vec<(u32, u32)> = text
         .split("GLIBC_")
@@ -241,6 +260,7 @@ fn binary_depends_on_system_libraries_only() {
         })
         .collect();
     versions.sort_unstable();
+    assert!(!versions.is_empty(), "objdump -T lists no GLIBC symbol");
     let max = versions.last().copied().unwrap_or((0, 0));
     eprintln!("highest GLIBC symbol version: {}.{}", max.0, max.1);
     assert!(
