@@ -14,18 +14,25 @@
 //!   is positive, else `c = min f − 1e-9·(range of f)` (costs spanning decades, a narrow
 //!   valley). The modelled values are standardised (zero mean, unit variance).
 //! - Surrogate: [`super::gp`], Matérn-5/2 ARD, σf² profiled, length scales and noise ratio
-//!   by maximum marginal likelihood (multi-start pattern search in log space, warm-started
-//!   from the previous iteration), refitted after every evaluation.
+//!   by maximum marginal likelihood (quasi-Newton on the analytic gradient, in log space),
+//!   refitted after every evaluation: the full multi-start search ([`super::gp::fit_ml`])
+//!   on the first model and every [`HyperSearch::full_every`]-th iteration (default 8),
+//!   in between a local search from the previous iteration's optimum
+//!   ([`super::gp::refit_ml`]; one point more moves the optimum little).
 //! - Acquisition: expected improvement over the best value seen with margin
 //!   [`BayesOptions::xi`] (Brochu's ξ, 0.01 by default), both ξ and EI in units of the
 //!   modelled quantity: of `f`, or of `ln f` with the log transform, where ξ = 0.01 asks
 //!   for a 1 % improvement (ξ in units of the data's standard deviation, as first tried,
 //!   asks for far too much on a cost like Branin's and stops the search short). Closed
 //!   form, stable in the far tail ([`expected_improvement`]). It is
-//!   maximised over [`BayesOptions::candidates`] points, half from a randomly shifted
-//!   low-discrepancy sequence over the box, half Gaussian perturbations (scales
-//!   log-uniform in 0.001 … 0.2 of the box) around the three best points; the
-//!   [`BayesOptions::refine`] best candidates are then refined by pattern search on EI.
+//!   maximised over [`BayesOptions::candidates`] points (default 250), half from a
+//!   randomly shifted low-discrepancy sequence over the box, half Gaussian perturbations
+//!   (scales log-uniform in 0.001 … 0.2 of the box) around the three best points,
+//!   predicted in batches; the [`BayesOptions::refine`] best distinct candidates are then
+//!   refined by quasi-Newton on `ln EI` (on the posterior mean for the greedy step) with
+//!   the analytic gradient, at most [`BayesOptions::refine_evals`] evaluations each.
+//!   `ln EI` rather than EI: EI's tails are flat to the last digits, where the logarithm
+//!   is smooth and well scaled.
 //! - Duplicates: a candidate closer than [`BayesOptions::min_distance`] (unit-box
 //!   Euclidean) to an evaluated point is discarded, a start point too close to an earlier
 //!   one is skipped; if every candidate is discarded the most isolated of a few hundred
@@ -48,8 +55,70 @@
 //!   while the patience lasts).
 //! - Errors: bad bounds/options/start points before any evaluation, a callback error at
 //!   once (see [`super::OptimError`]).
+//!
+//! Cost per iteration (the optimiser's own time; it runs thousands of times in
+//! `arm26 explore`, 30–60 evaluations of ~10 ms simulations each). Measured by the
+//! ignored test `optim_overhead` (the tracking-like cost as `fit_open_loop` calls it: a
+//! start point and 8 initial points, seeds 1–10, wall and thread CPU time outside the
+//! callback) on this 2-core machine, shared:
+//!
+//! | settings | 45 evaluations: per iteration, per fit        | 60 evaluations                           |
+//! |----------|-----------------------------------------------|------------------------------------------|
+//! | before   | 6.7–8.3 ms (CPU 5.5–6.4 ms), 0.24–0.30 s      | 10.3–13.0 ms (CPU 8.6–9.8 ms), 0.52–0.66 s |
+//! | default  | 0.90–0.94 ms (CPU 0.59–0.73 ms), 0.032–0.034 s | 1.3–1.6 ms (CPU 1.04–1.14 ms), 0.067–0.081 s |
+//!
+//! (two runs, the machine busier in the second; wall time per iteration at n = 44:
+//! 1.7 ms, at n = 59: 2.7–3.6 ms. The code before this work, with `nalgebra` and its own
+//! settings: 11.0 ms CPU per iteration, 0.40 s per 45-evaluation fit, 0.79 s per
+//! 60-evaluation fit.)
+//!
+//! The previous design (still reachable: [`HyperSearch::full_every`] 1,
+//! [`HyperSearch::gradient`] false, [`BayesOptions::candidates`] 2000,
+//! [`BayesOptions::refine_gradient`] false, [`BayesOptions::refine_evals`] 100) spent its
+//! time in the multi-start pattern search of the likelihood at every iteration (4 starts,
+//! some 450 likelihood evaluations), then in the EI of 2000 candidates (the far-tail Mills
+//! ratio alone, a chain of 120 divisions per candidate, took a third of the time once the
+//! likelihood was fast: now forward recurrences, [`expected_improvement`]) and 4 pattern searches of up
+//! to 100 evaluations. What the changes bought, in the order made (same machine):
+//!
+//! | change (cumulative; CPU per iteration, 45 evaluations, seeds 1–5)            |         |
+//! |------------------------------------------------------------------------------|---------|
+//! | the code before                                                              | 11.0 ms |
+//! | flat storage, hand-written Cholesky, no allocation in the likelihood         | 10.0 ms |
+//! | quasi-Newton likelihood search; local, full only every 8 iterations          | 5.4 ms  |
+//! | the Mills ratio by forward recurrences                                       | 4.2 ms  |
+//! | branch-free `exp`, points by coordinate, candidates predicted in batches     | 2.1 ms  |
+//! | 500 candidates, refinement by quasi-Newton on `ln EI` (30 evaluations)       | 0.80 ms |
+//! | 250 candidates                                                               | 0.73 ms |
+//!
+//! What is left: about half in the likelihood searches (the full one, some 75 gradient
+//! evaluations every 8 iterations, costs more than the 7 local ones of about 7 in
+//! between), a sixth each in the candidates and in the refinements.
+//!
+//! Accuracy: the ignored test `optim_quality` runs the four test problems over seeds
+//! 1–24 with both settings (error of the best value, relative for the tracking cost;
+//! evaluations until within the tests' tolerance; seeds that never got there):
+//!
+//! | problem (budget, tolerance)   | settings | error: median, geometric mean, largest | evaluations: median, largest (never) |
+//! |-------------------------------|----------|----------------------------------------|--------------------------------------|
+//! | Branin (40, 0.01)             | before   | 9.1e-6, 8.6e-6, 2.3e-4                 | 26, 30                               |
+//! |                               | default  | 1.9e-5, 1.3e-5, 1.6e-4                 | 24, 31                               |
+//! | tracking (60, 1e-4 relative)  | before   | 9.5e-7, 1.1e-6, 1.1e-5                 | 36, 41                               |
+//! |                               | default  | 1.6e-6, 1.3e-6, 7.2e-6                 | 36, 46                               |
+//! | tracking, log (60, 5e-2)      | before   | 2.0e-2, 1.1e-2, 2.1e-1                 | 41, 57 (4)                           |
+//! |                               | default  | 3.5e-3, 1.9e-3, 5.7e-2                 | 41, 58 (1)                           |
+//! | Rosenbrock + 1e-4 (80, 1e-3)  | before   | 4.6e-5, 4.5e-5, 1.3e-3                 | 51, 66 (1)                           |
+//! |                               | default  | 4.5e-5, 3.3e-5, 3.6e-4                 | 51, 75                               |
+//!
+//! The code before this work gave the same as "before" within the seeds' noise (it
+//! differs in rounding only): medians within a factor 1.5, geometric means within 15 %,
+//! as many seeds failing. Differences of this size change with the seeds drawn (on Branin and the tracking cost
+//! over 60 seeds: geometric mean error 8.7e-6 vs 1.0e-5 and 1.3e-6 vs 1.6e-6, evaluations
+//! to tolerance median 26 vs 25 and 31 vs 31). Candidates 250, 500 and 2000, 2 to 8
+//! refined, and the full search every 4 or 16 iterations instead of 8 measured alike
+//! within that noise; the full search every iteration was no better.
 
-use super::gp::{fit_ml, Gp, GpHyper, HyperSearch};
+use super::gp::{fit_ml, quasi_newton, refit_ml, Gp, GpHyper, HyperSearch};
 use super::pattern::{pattern_search, PatternOptions};
 use super::rng::{distance2, latin_hypercube, RSequence, SplitMix64};
 use super::{best_finite, from_unit, to_unit, validate_bounds, validate_point};
@@ -77,13 +146,18 @@ pub struct BayesOptions {
     pub ei_tol: f64,
     /// Consecutive iterations with EI below `ei_tol` before stopping (default 3).
     pub ei_patience: usize,
-    /// Random candidates per acquisition search (default 2000).
+    /// Random candidates per acquisition search (default 250; 2000 before).
     pub candidates: usize,
     /// Every `exploit_every`-th iteration evaluates the minimiser of the posterior mean
     /// instead of the EI maximiser (0: never; default 5).
     pub exploit_every: usize,
-    /// Best candidates refined by pattern search on EI (default 4).
+    /// Best candidates refined by a local search on EI (default 4).
     pub refine: usize,
+    /// Evaluations of EI (or of the mean) per refinement (default 30; 100 before).
+    pub refine_evals: usize,
+    /// Refine by quasi-Newton on EI's analytic gradient (default true); false: by pattern
+    /// search from a mesh of 0.02 down to 1e-6, as before.
+    pub refine_gradient: bool,
     /// Smallest distance (unit box) of a new point to the evaluated ones (default 1e-6).
     pub min_distance: f64,
     /// Box and effort of the hyperparameter fit.
@@ -101,8 +175,10 @@ impl Default for BayesOptions {
             start: Vec::new(),
             ei_tol: 1e-10,
             ei_patience: 3,
-            candidates: 2000,
+            candidates: 250,
             refine: 4,
+            refine_evals: 30,
+            refine_gradient: true,
             exploit_every: 5,
             min_distance: 1e-6,
             hyper: HyperSearch::default(),
@@ -130,15 +206,7 @@ impl BayesOptions {
         if self.candidates == 0 {
             return Err("candidates must be at least 1".into());
         }
-        let (ll, lh) = self.hyper.length_scale;
-        let (gl, gh) = self.hyper.noise_ratio;
-        if !(ll > 0.0 && ll < lh && lh.is_finite() && gl > 0.0 && gl < gh && gh.is_finite()) {
-            return Err(format!(
-                "hyperparameter bounds: length scale {:?}, noise ratio {:?} must be positive, finite, increasing",
-                self.hyper.length_scale, self.hyper.noise_ratio
-            ));
-        }
-        Ok(())
+        self.hyper.validate()
     }
 }
 
@@ -147,14 +215,29 @@ fn norm_pdf(u: f64) -> f64 {
     (-0.5 * u * u).exp() / (2.0 * std::f64::consts::PI).sqrt()
 }
 
-/// Mills ratio R(t) = Φ(−t)/φ(t) for t ≥ 3, by its continued fraction
-/// `1/(t + 1/(t + 2/(t + 3/(t + …))))` evaluated backwards (full precision for t ≥ 3).
-fn mills(t: f64) -> f64 {
-    let mut c = t;
-    for k in (1..=120).rev() {
-        c = t + k as f64 / c;
+/// Mills ratio R(t) = Φ(−t)/φ(t) and `1 − t R(t)` for t ≥ 3, from the continued fraction
+/// `R = 1/(t + 1/(t + 2/(t + 3/(t + …))))` cut after K = 10 + ⌈400/t²⌉ partial
+/// numerators (55 at t = 3, 11 from t = 20: 1e-15 relative against 400 of them; a fixed
+/// 120, evaluated backwards, cost a chain of 120 divisions). Evaluated forwards by the
+/// Wallis recurrences `A_i = t A_{i−1} + i A_{i−2}` for the numerator A, the denominator
+/// B and `D = A − t B` (so `1 − t R = D/A`): every term positive, no cancellation and no
+/// division but the last two. Beyond t = 1e20 (where A would overflow) the asymptotes
+/// 1/t, 1/t².
+fn mills(t: f64) -> (f64, f64) {
+    if t > 1e20 {
+        return (1.0 / t, 1.0 / (t * t));
     }
-    1.0 / c
+    let k_max = 10 + (400.0 / (t * t)).ceil().min(110.0) as usize;
+    let (mut a0, mut a1) = (1.0, t);
+    let (mut b0, mut b1) = (0.0, 1.0);
+    let (mut d0, mut d1) = (1.0, 0.0);
+    for i in 1..=k_max {
+        let k = i as f64;
+        (a0, a1) = (a1, t * a1 + k * a0);
+        (b0, b1) = (b1, t * b1 + k * b0);
+        (d0, d1) = (d1, t * d1 + k * d0);
+    }
+    (b1 / a1, d1 / a1)
 }
 
 /// Standard normal distribution function Φ(u), to about 1e-15 relative.
@@ -163,9 +246,9 @@ pub fn norm_cdf(u: f64) -> f64 {
         return f64::NAN;
     }
     if u < -3.0 {
-        norm_pdf(u) * mills(-u)
+        norm_pdf(u) * mills(-u).0
     } else if u > 3.0 {
-        1.0 - norm_pdf(u) * mills(u)
+        1.0 - norm_pdf(u) * mills(u).0
     } else {
         // Φ(u) = ½ + φ(u) Σ u^(2k+1)/(2k+1)!!, all terms of one sign.
         let (mut term, mut sum) = (u, u);
@@ -197,11 +280,34 @@ pub fn expected_improvement(mean: f64, sigma: f64, best: f64, xi: f64) -> f64 {
     let u = imp / sigma;
     let h = if u < -3.0 {
         let t = -u;
-        norm_pdf(t) * (1.0 - t * mills(t))
+        norm_pdf(t) * mills(t).1
     } else {
         u * norm_cdf(u) + norm_pdf(u)
     };
     (sigma * h).max(0.0)
+}
+
+/// [`expected_improvement`] and its partial derivatives with respect to the mean and
+/// the standard deviation: `∂EI/∂μ = −Φ(u)`, `∂EI/∂σ = φ(u)` (for σ → 0: −1 and 0 where
+/// there is an improvement, else 0).
+fn ei_partials(mean: f64, sigma: f64, best: f64, xi: f64) -> (f64, f64, f64) {
+    let imp = best - xi - mean;
+    if !imp.is_finite() {
+        return (0.0, 0.0, 0.0);
+    }
+    if !(sigma > 1e-300) || !sigma.is_finite() {
+        return if imp > 0.0 {
+            (imp, -1.0, 0.0)
+        } else {
+            (0.0, 0.0, 0.0)
+        };
+    }
+    let u = imp / sigma;
+    (
+        expected_improvement(mean, sigma, best, xi),
+        -norm_cdf(u),
+        norm_pdf(u),
+    )
 }
 
 /// The model's view of the data: transformed, failed points filled, standardised.
@@ -278,25 +384,19 @@ fn maximise_ei(
         opts.min_distance
     };
     let tol2 = tol * tol;
-    let ei = |u: &[f64]| {
-        let (m, v) = gp.predict(u);
-        if exploit {
-            -m
-        } else {
-            expected_improvement(m, v.sqrt(), best, xi)
-        }
-    };
+    let mut k: Vec<f64> = Vec::with_capacity(gp.len());
     // The three best points as centres of the local candidates.
     let mut order: Vec<usize> = (0..z.len()).collect();
     order.sort_by(|&a, &b| z[a].total_cmp(&z[b]));
     let centres: Vec<&Vec<f64>> = order.iter().take(3).map(|&i| &data[i]).collect();
 
+    // Candidates, flat (the same random streams as one point at a time).
     let n_global = opts.candidates.div_ceil(2);
     let mut seq = RSequence::new(d, rng);
-    let mut scored: Vec<(f64, Vec<f64>)> = Vec::with_capacity(opts.candidates.min(1 << 16));
-    for k in 0..opts.candidates {
-        let u = if k < n_global {
-            seq.next_point()
+    let mut cand: Vec<f64> = Vec::with_capacity(opts.candidates.min(1 << 16) * d);
+    for kc in 0..opts.candidates {
+        if kc < n_global {
+            cand.extend(seq.next_point());
         } else {
             // Half of the local candidates around the best point, the rest around the others.
             let c = if rng.uniform() < 0.5 {
@@ -305,46 +405,105 @@ fn maximise_ei(
                 centres[rng.below(centres.len())]
             };
             let scale = (1e-3f64.ln() + rng.uniform() * (0.2f64 / 1e-3).ln()).exp();
-            c.iter()
-                .map(|&v| (v + scale * rng.normal()).clamp(0.0, 1.0))
-                .collect()
-        };
-        if too_close(&u, data, tol2) {
-            continue;
+            cand.extend(
+                c.iter()
+                    .map(|&v| (v + scale * rng.normal()).clamp(0.0, 1.0)),
+            );
         }
-        scored.push((ei(&u), u));
+    }
+    // Scores: the posterior mean alone for the greedy step, EI from batched predictions
+    // otherwise.
+    let point = |c: usize| &cand[c * d..(c + 1) * d];
+    let mut scored: Vec<(f64, usize)> = Vec::with_capacity(opts.candidates);
+    if exploit {
+        for (c, u) in cand.chunks_exact(d).enumerate() {
+            scored.push((-gp.cross(u, &mut k), c));
+        }
+    } else {
+        let mut pred = Vec::with_capacity(opts.candidates);
+        gp.predict_many(&cand, &mut pred, &mut k);
+        for (c, &(mean, v)) in pred.iter().enumerate() {
+            scored.push((expected_improvement(mean, v.sqrt(), best, xi), c));
+        }
     }
     scored.sort_by(|a, b| b.0.total_cmp(&a.0));
-    // Refine the best few distinct candidates.
-    let mut seeds: Vec<&(f64, Vec<f64>)> = Vec::new();
-    for c in &scored {
-        if seeds.len() >= opts.refine {
+    // Best first, skipping candidates too close to the data (checked only as far down the
+    // list as needed): the best one, and the best few distinct ones (squared distance
+    // > 1e-4) as seeds of the refinement.
+    let mut best_pt: Option<(Vec<f64>, f64)> = None;
+    let mut seeds: Vec<usize> = Vec::new();
+    for &(e, c) in &scored {
+        if best_pt.is_some() && seeds.len() >= opts.refine {
             break;
         }
-        if seeds.iter().all(|s| distance2(&s.1, &c.1) > 1e-4) {
+        let u = point(c);
+        if too_close(u, data, tol2) {
+            continue;
+        }
+        if best_pt.is_none() {
+            best_pt = Some((u.to_vec(), e));
+        }
+        if seeds.len() < opts.refine && seeds.iter().all(|&s| distance2(point(s), u) > 1e-4) {
             seeds.push(c);
         }
     }
-    let mut best_pt: Option<(Vec<f64>, f64)> = scored.first().map(|(e, u)| (u.clone(), *e));
     let unit = vec![(0.0, 1.0); d];
-    let popts = PatternOptions {
-        initial_mesh: 0.02,
-        min_mesh: 1e-6,
-        max_evals: 100,
-        ..Default::default()
-    };
-    for (_, u0) in seeds {
-        let cost = |u: &[f64]| -> Result<f64, Infallible> {
-            Ok(if too_close(u, data, tol2) {
-                f64::NAN
-            } else {
-                -ei(u)
-            })
+    for c in seeds {
+        let u0 = point(c);
+        let found = if opts.refine_gradient {
+            // Quasi-Newton on the analytic gradient: of the mean, or of ln EI (smoother
+            // than EI, whose tails are flat to the last digit, and scale-free).
+            let (mut dm, mut dv) = (vec![0.0; d], vec![0.0; d]);
+            let phi = |u: &[f64], g: &mut [f64]| {
+                if too_close(u, data, tol2) {
+                    return None;
+                }
+                let (mean, var) = gp.predict_grad(u, &mut k, &mut dm, &mut dv);
+                if exploit {
+                    g.copy_from_slice(&dm);
+                    return Some(mean);
+                }
+                let sigma = var.sqrt();
+                let (e, de_dm, de_ds) = ei_partials(mean, sigma, best, xi);
+                if !(e > 0.0 && e.is_finite()) {
+                    return None;
+                }
+                let ds = if sigma > 1e-300 { 0.5 / sigma } else { 0.0 };
+                for ((gi, &a), &b) in g.iter_mut().zip(&dm).zip(&dv) {
+                    *gi = -(de_dm * a + de_ds * ds * b) / e;
+                }
+                Some(-e.ln())
+            };
+            quasi_newton(phi, u0, &unit, opts.refine_evals.max(1), 1e-9, 1e-12, 0.1).map(
+                |(u, f, _)| {
+                    let e = if exploit { -f } else { (-f).exp() };
+                    (u, e)
+                },
+            )
+        } else {
+            let popts = PatternOptions {
+                initial_mesh: 0.02,
+                min_mesh: 1e-6,
+                max_evals: opts.refine_evals.max(1),
+                ..Default::default()
+            };
+            let cost = |u: &[f64]| -> Result<f64, Infallible> {
+                Ok(if too_close(u, data, tol2) {
+                    f64::NAN
+                } else if exploit {
+                    gp.cross(u, &mut k)
+                } else {
+                    let (mean, v) = gp.predict_with(u, &mut k);
+                    -expected_improvement(mean, v.sqrt(), best, xi)
+                })
+            };
+            pattern_search(cost, u0, &unit, &popts)
+                .ok()
+                .map(|r| (r.x, -r.f))
         };
-        if let Ok(r) = pattern_search(cost, u0, &unit, &popts) {
-            let e = -r.f;
+        if let Some((u, e)) = found {
             if best_pt.as_ref().map_or(true, |b| e > b.1) {
-                best_pt = Some((r.x, e));
+                best_pt = Some((u, e));
             }
         }
     }
@@ -430,7 +589,19 @@ pub fn bayes_minimize<E>(
             .and_then(|i| model_values(&raw[i..], opts.log_transform).map(|(z, sd)| (i, z, sd)));
         let next = modelled.and_then(|(i, z, sd)| {
             let data = &units[i..];
-            let gp = fit_ml(data, &z, &opts.hyper, warm.as_ref(), &mut rng).ok()?;
+            // The full multi-start search on the first model and every `full_every`-th
+            // iteration, the local one from the previous hyperparameters in between.
+            let full = opts.hyper.full_every <= 1 || iteration % opts.hyper.full_every == 1;
+            let local = if full {
+                None
+            } else {
+                refit_ml(data, &z, &opts.hyper, warm.as_ref(), &mut rng).ok()
+            };
+            // A failed local refit: the full search.
+            let gp = match local {
+                Some(g) => g,
+                None => fit_ml(data, &z, &opts.hyper, warm.as_ref(), &mut rng).ok()?,
+            };
             warm = Some(gp.hyper().clone());
             let greedy = if exploit {
                 maximise_ei(&gp, data, &z, 0.0, true, opts, &mut rng)
@@ -565,6 +736,28 @@ mod tests {
         // Continuity across the switch at ±3.
         assert!((norm_cdf(-3.0 - 1e-12) - norm_cdf(-3.0 + 1e-12)).abs() < 1e-14);
         assert!((norm_cdf(3.0 - 1e-12) - norm_cdf(3.0 + 1e-12)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn mills_ratio_matches_a_long_continued_fraction() {
+        // Reference: 400 partial numerators evaluated backwards; 1 − tR as 1/(c c₁) with
+        // c₁ the fraction's tail (no cancellation).
+        let reference = |t: f64| {
+            let mut c1 = t;
+            for k in (2..=400).rev() {
+                c1 = t + k as f64 / c1;
+            }
+            let c = t + 1.0 / c1;
+            (1.0 / c, 1.0 / (c * c1))
+        };
+        let mut t = 3.0;
+        while t < 100.0 {
+            let (r, h) = mills(t);
+            let (rr, hr) = reference(t);
+            assert!((r - rr).abs() <= 1e-15 * rr, "R({t}) = {r} vs {rr}");
+            assert!((h - hr).abs() <= 1e-14 * hr, "1 − tR({t}) = {h} vs {hr}");
+            t *= 1.07;
+        }
     }
 
     #[test]
@@ -896,5 +1089,214 @@ mod tests {
         let r = bayes_minimize(|_: &[f64]| ok(2.0), &[(0.0, 1.0), (0.0, 1.0)], &opts).unwrap();
         assert!(r.stop.contains("ei_tol"), "{}", r.stop);
         assert!(r.evaluations < 15, "{}", r.evaluations);
+    }
+
+    /// The settings before the per-iteration cost was cut: the full multi-start pattern
+    /// search of the likelihood every iteration, 2000 candidates, 4 refined by pattern
+    /// search of up to 100 evaluations.
+    fn before_options() -> BayesOptions {
+        BayesOptions {
+            candidates: 2000,
+            refine: 4,
+            refine_evals: 100,
+            refine_gradient: false,
+            hyper: HyperSearch {
+                full_every: 1,
+                gradient: false,
+                ..HyperSearch::default()
+            },
+            ..BayesOptions::default()
+        }
+    }
+
+    /// CPU time of this thread [s] from `/proc/thread-self/schedstat`, None where that is
+    /// unavailable. Updated at scheduler ticks only: good for totals of many
+    /// milliseconds, not for one iteration.
+    fn cpu_now() -> Option<f64> {
+        let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+        Some(s.split_whitespace().next()?.parse::<f64>().ok()? * 1e-9)
+    }
+
+    /// One run on the tracking-like cost: the wall time before each evaluation (from the
+    /// return of the previous call to the start of this one; index = points already
+    /// evaluated), the total wall and CPU time spent outside the callback, and the best
+    /// value.
+    fn timed_run(opts: &BayesOptions) -> (Vec<f64>, f64, Option<f64>, f64) {
+        let bounds = [(0.005, 1.0), (0.1, 0.7)];
+        let mut gaps = Vec::new();
+        let mut inside = 0.0;
+        let mut best = f64::INFINITY;
+        let (c0, t0) = (cpu_now(), std::time::Instant::now());
+        let mut last = std::time::Instant::now();
+        let cost = |x: &[f64]| {
+            let start = std::time::Instant::now();
+            gaps.push((start - last).as_secs_f64());
+            let v = tracking(x);
+            best = best.min(v);
+            last = std::time::Instant::now();
+            inside += (last - start).as_secs_f64();
+            ok(v)
+        };
+        bayes_minimize(cost, &bounds, opts).unwrap();
+        let wall = t0.elapsed().as_secs_f64() - inside;
+        let cpu = cpu_now().zip(c0).map(|(c1, c0)| c1 - c0 - inside);
+        (gaps, wall, cpu, best)
+    }
+
+    /// Per-iteration overhead of `bayes_minimize` (time outside the cost function) on the
+    /// tracking-like cost, as `fit_open_loop` calls it (a start point, 8 initial points),
+    /// 45 and 60 evaluations, seeds 1–10, with the settings before and the defaults. Not a
+    /// timed assertion: run with `cargo test --release --lib optim_overhead -- --ignored
+    /// --nocapture`.
+    #[test]
+    #[ignore]
+    fn optim_overhead() {
+        let f_star = tracking_minimum();
+        for (name, base) in [
+            ("before", before_options()),
+            ("default", BayesOptions::default()),
+        ] {
+            for max_evals in [45usize, 60] {
+                let seeds = 1..=10u64;
+                let runs = seeds.clone().count() as f64;
+                let (mut per_n, mut wall, mut cpu, mut worst) =
+                    (vec![0.0; max_evals], 0.0, Some(0.0), 0.0f64);
+                for seed in seeds {
+                    let opts = BayesOptions {
+                        initial: 8,
+                        max_evals,
+                        seed,
+                        start: vec![vec![0.3, 0.4]],
+                        ..base.clone()
+                    };
+                    let (g, w, c, best) = timed_run(&opts);
+                    for (k, v) in g.iter().enumerate() {
+                        per_n[k] += v / runs;
+                    }
+                    wall += w / runs;
+                    cpu = cpu.zip(c).map(|(a, b)| a + b / runs);
+                    worst = worst.max(best / f_star - 1.0);
+                }
+                let iterations = (max_evals - 9) as f64;
+                let at = |n: usize| per_n[n] * 1e3;
+                let cpu_text = cpu.map_or("n/a".into(), |c| {
+                    format!("{:.3} ms/iteration, {:.4} s/fit", c / iterations * 1e3, c)
+                });
+                println!(
+                    "optim_overhead [{name}] {max_evals} evaluations: wall {:.3} ms/iteration, {:.4} s/fit; CPU {cpu_text}; wall at n = 10, 20, 30, 40, {}: {:.3} {:.3} {:.3} {:.3} {:.3} ms; worst f/f* − 1 {worst:.2e}",
+                    wall / iterations * 1e3,
+                    wall,
+                    max_evals - 1,
+                    at(10),
+                    at(20),
+                    at(30),
+                    at(40),
+                    at(max_evals - 1)
+                );
+            }
+        }
+    }
+
+    /// The test problems over many seeds, with the settings before and the defaults: the
+    /// final error (median, geometric mean, largest), the evaluations until within the
+    /// tests' tolerance (median, largest) and the seeds that never got there. Run with
+    /// `cargo test --release --lib optim_quality -- --ignored --nocapture` (`SEEDS=n`
+    /// for another number of seeds than 24).
+    #[test]
+    #[ignore]
+    fn optim_quality() {
+        let seeds: u64 = std::env::var("SEEDS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(24);
+        let f_star = tracking_minimum();
+        type Cost = fn(&[f64]) -> f64;
+        // Name, cost, bounds, budget, minimum, tolerance, relative, log transform.
+        type Problem = (
+            &'static str,
+            Cost,
+            [(f64, f64); 2],
+            usize,
+            f64,
+            f64,
+            bool,
+            bool,
+        );
+        let rosen: Cost = |x| rosenbrock(x) + 1e-4;
+        let problems: [Problem; 4] = [
+            (
+                "branin",
+                branin,
+                [(-5.0, 10.0), (0.0, 15.0)],
+                40,
+                0.397_887,
+                0.01,
+                false,
+                false,
+            ),
+            (
+                "tracking",
+                tracking,
+                [(0.005, 1.0), (0.1, 0.7)],
+                60,
+                f_star,
+                1e-4,
+                true,
+                false,
+            ),
+            (
+                "tracking (log)",
+                tracking,
+                [(0.005, 1.0), (0.1, 0.7)],
+                60,
+                f_star,
+                5e-2,
+                true,
+                true,
+            ),
+            (
+                "rosenbrock",
+                rosen,
+                [(-2.0, 2.0), (-1.0, 3.0)],
+                80,
+                1e-4,
+                1e-3,
+                false,
+                false,
+            ),
+        ];
+        for (name, base) in [
+            ("before", before_options()),
+            ("default", BayesOptions::default()),
+        ] {
+            for (pname, f, b, budget, target, tol, relative, log) in problems {
+                let scale = if relative { 1.0 / target } else { 1.0 };
+                let (mut errs, mut at) = (Vec::new(), Vec::new());
+                for seed in 1..=seeds {
+                    let opts = BayesOptions {
+                        max_evals: budget,
+                        seed,
+                        log_transform: log,
+                        ..base.clone()
+                    };
+                    let r = bayes_minimize(|x: &[f64]| ok(f(x)), &b, &opts).unwrap();
+                    errs.push((r.f - target) * scale);
+                    at.push(evals_to(&r, target, tol / scale));
+                }
+                errs.sort_by(f64::total_cmp);
+                let geo =
+                    (errs.iter().map(|e| e.max(1e-12).ln()).sum::<f64>() / errs.len() as f64).exp();
+                let mut reached: Vec<usize> = at.iter().flatten().copied().collect();
+                reached.sort_unstable();
+                println!(
+                    "optim_quality [{name}] {pname}, {seeds} seeds: error median {:.1e}, geometric mean {geo:.1e}, largest {:.1e}; within {tol:e} after median {:?}, largest {:?} evaluations, never in {}",
+                    errs[errs.len() / 2],
+                    errs[errs.len() - 1],
+                    reached.get(reached.len() / 2),
+                    reached.last(),
+                    at.iter().filter(|a| a.is_none()).count()
+                );
+            }
+        }
     }
 }
