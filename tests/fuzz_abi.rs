@@ -16,12 +16,15 @@
 //!   `ARM26_FUZZ_THREADS` (each thread its own instances, seed + thread index; the panic
 //!   hook only with one thread), `ARM26_FUZZ_INSTANCES` alive at once (default 4),
 //!   `ARM26_FUZZ_SECONDS` a wall-time cap (the short run: 15 s), `ARM26_FUZZ_MAX_STEP` the
-//!   longest communication step [s] (default 10; 0.01 keeps valgrind/ASan runs fast);
+//!   longest communication step [s] (default 10 in a long run, 0.5 in the short runs; 0.01
+//!   keeps valgrind/ASan runs fast);
 //! - `ARM26_FUZZ_STRICT=1`: the known deviations from the standard (`oracle::Deviation`)
 //!   fail too; `ARM26_FUZZ_TRACE=1`: every call on stderr; `ARM26_FUZZ_REPORT=FILE`.
 //!
-//! A failure prints the seed, the call number and the calls before it: rerun with that seed
-//! and `ARM26_FUZZ_CALLS` = the call number (+1) and `ARM26_FUZZ_TRACE=1` to replay it.
+//! A failure prints the seed, the call number and the calls before it: rerun with that seed,
+//! `ARM26_FUZZ_CALLS` = the call number and `ARM26_FUZZ_TRACE=1` (and `-- --nocapture`) to
+//! replay it; a thread of a threaded run (seed + thread index) replays alone with
+//! `ARM26_FUZZ_PANIC_HOOK=0` (threads run without the panic hook).
 //! `tests/data/fuzz/` holds the corpus: serialized-state byte strings that must be refused
 //! (`reject-*.bin`, also fed to the random runs) and seeds worth replaying (`seeds.txt`).
 
@@ -84,14 +87,20 @@ fn config(t: &Target, seed: u64, calls: u64, panic_hook: bool) -> Config {
         seed,
         calls,
         max_instances: env_u64("ARM26_FUZZ_INSTANCES", 4) as usize,
-        panic_hook,
+        // ARM26_FUZZ_PANIC_HOOK=0 replays one thread of a threaded run in a single thread
+        panic_hook: panic_hook && env_u64("ARM26_FUZZ_PANIC_HOOK", 1) != 0,
         strict: env_u64("ARM26_FUZZ_STRICT", 0) != 0,
         trace: env_u64("ARM26_FUZZ_TRACE", 0) != 0,
         max_violations: 20,
         max_step: std::env::var("ARM26_FUZZ_MAX_STEP")
             .ok()
             .and_then(|s| s.parse().ok())
-            .unwrap_or(10.0),
+            // the short runs keep steps short: a long step that fails costs seconds
+            .unwrap_or(if std::env::var("ARM26_FUZZ_CALLS").is_ok() {
+                10.0
+            } else {
+                0.5
+            }),
         max_seconds: std::env::var("ARM26_FUZZ_SECONDS")
             .ok()
             .and_then(|s| s.parse().ok()),
@@ -289,22 +298,28 @@ fn corpus_is_refused() {
 }
 
 /// With ARM26_FUZZ_STRICT the known deviations are failures: the same seed gives one
-/// violation per counted deviation (as many as the cap allows), so the oracle's reports are
-/// real and not switched off.
+/// violation per counted deviation, so the oracle's reports are real and not switched off.
+/// It also checks that a seed replays the same calls: nothing the generator decides may
+/// depend on wall time (an earlier heuristic did, and diverged on a loaded CI machine).
 #[test]
-#[ignore = "flaky: on a loaded CI run the lenient and the strict run of one seed diverged (20 vs 17 deviations); until the divergence is found, run by hand with --ignored"]
 fn strict_mode_turns_deviations_into_failures() {
     let _guard = FMU_LOCK.lock().unwrap_or_else(|p| p.into_inner());
     let t = target();
     let corpus = corpus();
     let mut cfg = config(&t, 0x51c7, 3_000, false);
     cfg.strict = false;
+    cfg.max_seconds = None;
     let lenient = Fuzzer::new(&t.loaded.api, &t.model, cfg.clone(), &corpus).run();
     cfg.strict = true;
     cfg.max_violations = usize::MAX;
     let strict = Fuzzer::new(&t.loaded.api, &t.model, cfg, &corpus).run();
     let counted: u64 = lenient.deviations.values().sum();
     assert!(lenient.violations.is_empty(), "{}", lenient.report());
+    assert_eq!(
+        lenient.per_func, strict.per_func,
+        "one seed, two different call streams"
+    );
+    assert_eq!(lenient.deviations, strict.deviations);
     assert_eq!(
         strict.violations.len() as u64,
         counted,

@@ -295,8 +295,9 @@ struct Shadow {
     crafted: bool,
     /// The tolerance of the last successful fmi2SetupExperiment with toleranceDefined.
     setup_tol: Option<f64>,
-    /// A step from here once took long (a stiff or runaway configuration): the harness
-    /// steps it rarely and briefly, for throughput only.
+    /// A step with valid arguments from here failed (a stiff or runaway configuration,
+    /// which costs seconds per try): the harness steps it rarely and briefly, for
+    /// throughput only.
     hard: bool,
 }
 
@@ -496,9 +497,7 @@ pub struct Fuzzer<'a> {
     step_finished_at_start: usize,
     /// When the call being made started (set by `pre`).
     call_started: std::cell::Cell<std::time::Instant>,
-    /// Wall time of the last call [s].
-    last_dt: f64,
-    /// Probe outputs of states a step from which was slow (restored states come back).
+    /// Probe outputs of states a valid step from which failed (restored states come back).
     hard_probes: Vec<Vec<u64>>,
 }
 
@@ -579,7 +578,6 @@ impl<'a> Fuzzer<'a> {
             started: std::time::Instant::now(),
             step_finished_at_start: STEP_FINISHED_CALLS.load(Ordering::Relaxed),
             call_started: std::cell::Cell::new(std::time::Instant::now()),
-            last_dt: 0.0,
             hard_probes: Vec::new(),
             cfg,
         }
@@ -707,7 +705,6 @@ impl<'a> Fuzzer<'a> {
         }
         self.stats.per_func[pre.f.index()][col] += 1;
         let dt = self.call_started.get().elapsed().as_secs_f64();
-        self.last_dt = dt;
         self.stats.time_per_func[pre.f.index()] += dt;
         let slow = self.stats.slowest.len() < 8 || dt > self.stats.slowest[7].0;
         let line = format!(
@@ -1099,7 +1096,9 @@ impl<'a> Fuzzer<'a> {
         let logging_on = *r.pick(&[0, 1, 1, 7]);
         let everything_valid =
             choice.present && choice.logger && name_valid && ty == FMI2_COSIMULATION && guid_valid;
-        let hook = self.cfg.panic_hook && everything_valid && self.rng.chance(0.03);
+        // drawn either way, so that runs with and without the hook share their stream
+        let hook_draw = self.rng.chance(0.03);
+        let hook = self.cfg.panic_hook && everything_valid && hook_draw;
         let host = Host::new(choice);
         if hook {
             // SAFETY: FMU_LOCK is held by the test and no other thread runs the FMU
@@ -1509,13 +1508,19 @@ impl<'a> Fuzzer<'a> {
             let name = var.name.clone();
             let causality = var.causality;
             if !v.is_finite() && self.slots[k].sh.crafted {
-                self.deviation(pre, Deviation::CraftedStateNotFinite);
+                self.deviation(pre, Deviation::CraftedStateNotValidated);
             } else if !v.is_finite() && self.extreme_settings(k) {
                 self.deviation(pre, Deviation::ExtremeValuesNotFinite);
-            } else {
-                self.check(pre, v.is_finite(), Basis::Invariant, || {
-                    format!("{name} (vr {vr}) = {v} is not finite")
-                });
+            } else if !v.is_finite() && self.runaway(k) {
+                self.deviation(pre, Deviation::RunawayNotStopped);
+            } else if !v.is_finite() {
+                let changed = self.changed_settings(k);
+                let probe = self.peek(k);
+                self.violate(
+                    pre,
+                    Basis::Invariant,
+                    format!("{name} (vr {vr}) = {v} is not finite; crafted lineage: {}; time, angles, velocities, activations: {probe:?}; settings changed from their start values: {changed}", self.slots[k].sh.crafted),
+                );
             }
             if ty == Ty::Boolean {
                 self.check(pre, v == 0.0 || v == 1.0, Basis::Standard, || {
@@ -1537,6 +1542,8 @@ impl<'a> Fuzzer<'a> {
                     let in_range = !(lo.is_some_and(|lo| v < lo) || hi.is_some_and(|hi| v > hi));
                     if !in_range && aliased {
                         self.deviation(pre, Deviation::ToleranceParameterAliased);
+                    } else if !in_range && self.slots[k].sh.crafted {
+                        self.deviation(pre, Deviation::CraftedStateNotValidated);
                     } else {
                         self.check(pre, in_range, Basis::Standard, || {
                             format!("{name} = {v:e} is outside its declared range [{lo:?}, {hi:?}] (FMI 2.0 §2.2.7)")
@@ -1556,6 +1563,51 @@ impl<'a> Fuzzer<'a> {
                 _ => {}
             }
         }
+    }
+
+    /// The probe outputs of instance `k`, read without any check or bookkeeping (for a
+    /// violation's text only).
+    fn peek(&self, k: usize) -> Vec<f64> {
+        let vrs = &self.sets.probe;
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: arrays of nvr elements, a live instance
+        unsafe {
+            (self.api.get_real)(
+                self.slots[k].comp,
+                vrs.as_ptr(),
+                vrs.len(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.slots[k].host.take();
+        out
+    }
+
+    /// Whether the joint angles or velocities of instance `k` are far beyond anything
+    /// physical (|θ| > 1e3 rad or |θ̇| > 1e4 rad/s, or not finite): a run that ran away.
+    fn runaway(&self, k: usize) -> bool {
+        let p = self.peek(k);
+        // the probe: time, 2 angles, 2 velocities, activations
+        p.iter()
+            .skip(1)
+            .take(2)
+            .any(|a| a.is_nan() || a.abs() > 1e3)
+            || p.iter()
+                .skip(3)
+                .take(2)
+                .any(|w| w.is_nan() || w.abs() > 1e4)
+    }
+
+    /// The parameters and inputs of instance `k` that differ from their start values.
+    fn changed_settings(&self, k: usize) -> String {
+        let m: &Model = self.m;
+        let mut out = Vec::new();
+        for (v, var) in self.slots[k].sh.values.iter().zip(&m.vars) {
+            if var.is_setting() && *v != var.start {
+                out.push(format!("{}={v:?}", var.name));
+            }
+        }
+        out.join(", ")
     }
 
     /// Whether a parameter or input of instance `k` is unknown or extreme: more than 1e6
@@ -2717,14 +2769,6 @@ impl<'a> Fuzzer<'a> {
             false,
             format!("fmi2DoStep({t:e}, {h:e}, {no_set})"),
         );
-        if self.last_dt > 0.2 {
-            self.slots[k].sh.hard = true;
-            if let Some(b) = &before {
-                if self.hard_probes.len() < 64 && !self.hard_probes.contains(b) {
-                    self.hard_probes.push(b.clone());
-                }
-            }
-        }
         if pre.fatal || !pre.allowed {
             return;
         }
@@ -2781,6 +2825,17 @@ impl<'a> Fuzzer<'a> {
             return;
         }
         self.stats.failed_steps += 1;
+        if valid {
+            // the integrator gave up (typically after its 20 000-step budget, seconds of
+            // wall time): step this configuration briefly from now on. Decided on the
+            // outcome, never on wall time, so that a seed replays the same calls.
+            self.slots[k].sh.hard = true;
+            if let Some(b) = &before {
+                if self.hard_probes.len() < 64 && !self.hard_probes.contains(b) {
+                    self.hard_probes.push(b.clone());
+                }
+            }
+        }
         // which state is the instance in now? A refusal keeps StepComplete, a failed step
         // is StepFailed (the crate's contract); ask the FMU if in doubt or at random
         // (a crafted state may lack its simulation, which then fails to build: no StepFailed)

@@ -267,23 +267,32 @@ pub enum Deviation {
     /// parameter changes without fmi2SetReal, and can leave its declared range
     /// [1e-12, 0.01] (fmi2SetupExperiment accepts (0, 1)). FMI 2.0 §2.2.7 (min/max).
     ToleranceParameterAliased,
-    /// An FMU state deserialized from a mutated buffer with a valid checksum (finite but
-    /// physically impossible values) is accepted, and fmi2GetReal then returns fmi2OK with
-    /// Inf/NaN outputs. Checklist §7.8 (reject bad buffers), §7.10 (never a NaN output).
-    CraftedStateNotFinite,
+    /// An FMU state deserialized from a mutated buffer with a valid checksum is accepted
+    /// although it holds values the setters refuse (a stimulation or parameter outside its
+    /// declared range) or that make fmi2GetReal return fmi2OK with Inf/NaN (a start time,
+    /// a state vector far from physical). `src/fmi2/snapshot.rs` promises such buffers are
+    /// rejected; checklist §7.8 (reject bad buffers), §7.10 (never a NaN output).
+    CraftedStateNotValidated,
     /// A huge but finite parameter or input (e.g. an external torque of -1.8e308 N m) is
     /// accepted, and fmi2GetReal then returns fmi2OK with Inf/NaN outputs. Checklist §7.10;
     /// issue 6 ("never a NaN output": bounded outputs or a clean fmi2Error).
     ExtremeValuesNotFinite,
+    /// A run that runs away (e.g. negative damping with an inertia change near the
+    /// admissible limit) is stepped with fmi2OK to astronomically large but finite states
+    /// (an elbow velocity of -1.4e199 rad/s was seen), until the derived outputs (constraint
+    /// forces) overflow and fmi2GetReal returns fmi2OK with Inf. Checklist §7.10 ("if the
+    /// state becomes non-finite, return fmi2Error"); issue 6 (bounded outputs or fmi2Error).
+    RunawayNotStopped,
 }
 
 impl Deviation {
-    pub const ALL: [Deviation; 5] = [
+    pub const ALL: [Deviation; 6] = [
         Deviation::WarningNotLogged,
         Deviation::StatusQueryError,
         Deviation::ToleranceParameterAliased,
-        Deviation::CraftedStateNotFinite,
+        Deviation::CraftedStateNotValidated,
         Deviation::ExtremeValuesNotFinite,
+        Deviation::RunawayNotStopped,
     ];
 
     pub fn describe(self) -> &'static str {
@@ -300,8 +309,11 @@ impl Deviation {
             Deviation::ExtremeValuesNotFinite => {
                 "huge finite parameters/inputs are accepted and give Inf/NaN outputs with fmi2OK (checklist §7.10, issue 6)"
             }
-            Deviation::CraftedStateNotFinite => {
-                "a re-checksummed mutated FMU state is accepted and then yields Inf/NaN outputs with fmi2OK (checklist §7.8, §7.10)"
+            Deviation::RunawayNotStopped => {
+                "a runaway is stepped with fmi2OK to |velocity| ~ 1e199 rad/s until outputs are Inf, still fmi2OK (checklist §7.10, issue 6)"
+            }
+            Deviation::CraftedStateNotValidated => {
+                "a re-checksummed mutated FMU state with out-of-range settings or Inf/NaN outputs is accepted (snapshot.rs doc, checklist §7.8, §7.10)"
             }
         }
     }
