@@ -78,9 +78,11 @@ fn main() {
         Ok(l) => Grid::with_levels(&l).unwrap_or_else(|e| panic!("{e}")),
         Err(_) => Grid::quick(),
     };
+    // as `arm26 explore` runs it by default
     let budget = FitBudget {
         bayes: 30,
         polish: 10,
+        grid: Some(0.01),
         ..FitBudget::default()
     };
     let t = Instant::now();

@@ -87,6 +87,51 @@ fn the_bayesian_optimised_open_loop_tracks_minimum_jerk() {
 }
 
 #[test]
+fn a_fit_on_the_explore_grid_tracks_minimum_jerk_on_the_fine_grid() {
+    let fmu = common::load_fmu();
+    let p = params();
+    let mut m = p.flexion;
+    m.u_acc = 0.3;
+    m.t1 = 0.6;
+    // the budget `arm26 explore` uses: simulations stop every 10 ms, not every 1 ms
+    let budget = FitBudget {
+        bayes: 30,
+        polish: 10,
+        grid: Some(0.01),
+        ..FitBudget::default()
+    };
+    let fit = openloop::fit_open_loop(&fmu, &p, &m, &budget).unwrap_or_else(|e| panic!("{e}"));
+    (m.u_acc, m.t1) = (fit.u_acc, fit.t1);
+    let open = openloop::open_loop(&fmu, &m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+    let spec = RunSpec {
+        duration: m.t2,
+        ..calibrate::movement_spec(&p, &m, open, "fine")
+    };
+    let r = cosim::run(&fmu, &spec).unwrap_or_else(|e| panic!("{e}"));
+    let fine = openloop::tracking_rms(&r.trace, &openloop::plan(&m), m.t2, p.dt);
+    assert!(
+        fine.to_degrees() <= 1.0,
+        "RMS on the 1 ms grid {:.3}° (u_acc {}, t1 {})",
+        fine.to_degrees(),
+        fit.u_acc,
+        fit.t1
+    );
+    // the coarse grid samples the same error curve
+    assert!(
+        (fine - fit.rms).abs() <= 0.1 * fine,
+        "RMS {:.4}° on the 10 ms grid vs {:.4}° on the 1 ms grid",
+        fit.rms.to_degrees(),
+        fine.to_degrees()
+    );
+    let bad = FitBudget {
+        grid: Some(0.0),
+        ..budget
+    };
+    let e = openloop::fit_open_loop(&fmu, &p, &m, &bad).expect_err("a zero step");
+    assert!(e.to_string().contains("communication step 0 s"), "{e}");
+}
+
+#[test]
 fn the_twin_experiment_recovers_known_reflex_gains_within_5_percent() {
     let fmu = common::load_fmu();
     let mut truth = params();

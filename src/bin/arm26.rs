@@ -75,6 +75,10 @@ enum Command {
         /// Best grid settings to refine around.
         #[arg(long, default_value_t = 3)]
         refine: usize,
+        /// Communication step of the open-loop fits' simulations [s] (the 45 runs that
+        /// score a setting keep the parameter file's dt).
+        #[arg(long, default_value_t = 0.01)]
+        fit_dt: f64,
     },
     /// One-at-a-time relative sensitivities of the criteria (early velocity, dysmetria,
     /// velocity quotient) to each control parameter at ±1 % and ±10 %, in parallel; writes
@@ -120,12 +124,13 @@ fn main() {
             levels,
             bayes_evals,
             refine,
+            fit_dt,
         } => explore(
             &common,
             write,
             quick,
             levels.as_deref(),
-            bayes_evals,
+            (bayes_evals, fit_dt),
             refine,
         ),
         Command::Sensitivity { common } => sensitivity(&common),
@@ -274,12 +279,15 @@ fn explore(
     write: bool,
     quick: bool,
     levels: Option<&str>,
-    bayes_evals: usize,
+    (bayes_evals, fit_dt): (usize, f64),
     refine: usize,
 ) -> Result<(), String> {
     use arm26::master::{explore, explore_report, openloop};
     if bayes_evals < 10 {
         return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
+    }
+    if !(fit_dt.is_finite() && fit_dt > 0.0 && fit_dt <= 0.1) {
+        return Err(format!("--fit-dt {fit_dt}: must be in (0, 0.1] s"));
     }
     let start = std::time::Instant::now();
     let grid = if let Some(l) = levels {
@@ -293,6 +301,7 @@ fn explore(
     let budget = openloop::FitBudget {
         bayes: bayes_evals,
         polish: 10,
+        grid: Some(fit_dt),
         ..openloop::FitBudget::default()
     };
     let bar = indicatif::ProgressBar::new(grid.len() as u64);

@@ -263,6 +263,12 @@ pub struct FitBudget {
     pub polish: usize,
     /// Seed of the optimiser's random initial design and candidates.
     pub seed: u64,
+    /// Communication step of the fit's simulations [s]; `None`: the parameters' `dt`. The
+    /// tracking error is then summed on this coarser grid. The open loop is piecewise
+    /// constant and its switching times are communication points anyway, so a coarser grid
+    /// only lets the integrator take its own steps instead of stopping every `dt`
+    /// (`arm26 explore` uses 0.01 s: about 3x cheaper simulations).
+    pub grid: Option<f64>,
 }
 
 impl Default for FitBudget {
@@ -271,6 +277,7 @@ impl Default for FitBudget {
             bayes: 45,
             polish: 30,
             seed: 2020,
+            grid: None,
         }
     }
 }
@@ -311,6 +318,13 @@ pub fn fit_open_loop(
     m: &Movement,
     budget: &FitBudget,
 ) -> Result<OpenLoopFit, MasterError> {
+    let dt = budget.grid.unwrap_or(p.dt);
+    if !(dt.is_finite() && dt > 0.0 && dt <= m.t2) {
+        return Err(MasterError::Config(format!(
+            "open-loop fit: communication step {dt} s must be in (0, t2 = {} s]",
+            m.t2
+        )));
+    }
     let e = equilibria(fmu, m, p.robot_inertia)?;
     let base = pattern(m, &e);
     let plan = plan(m);
@@ -320,15 +334,16 @@ pub fn fit_open_loop(
         open.t1 = x[1];
         let spec = RunSpec {
             duration: m.t2,
+            dt,
             ..movement_spec(p, m, open, "fit")
         };
         match cosim::run(fmu, &spec) {
-            Ok(r) => Ok(tracking_error(&r.trace, &plan, m.t2, p.dt).0),
+            Ok(r) => Ok(tracking_error(&r.trace, &plan, m.t2, dt).0),
             Err(MasterError::Fmu(_)) => Ok(f64::NAN),
             Err(e) => Err(e),
         }
     };
-    let bounds = open_loop_bounds(m, p.dt);
+    let bounds = open_loop_bounds(m, dt.min(p.dt));
     let inside = |v: f64, (lo, hi): (f64, f64)| v.clamp(lo, hi);
     let start = vec![inside(m.u_acc, bounds[0]), inside(m.t1, bounds[1])];
     let opts = BayesOptions {
@@ -343,7 +358,7 @@ pub fn fit_open_loop(
         other => MasterError::Config(format!("open-loop fit: {other}")),
     };
     let bo = optim::bayes_minimize(cost, &bounds, &opts).map_err(unwrap)?;
-    let n_points = |s: f64| s / ((m.t2 / p.dt).round() + 1.0);
+    let n_points = |s: f64| s / ((m.t2 / dt).round() + 1.0);
     let rms_bayes = n_points(bo.f).sqrt();
     // polish from the best BO point of each of up to three distinct basins (points at
     // least 0.1 apart in coordinates scaled to the bounds): the cost has several valleys
