@@ -110,6 +110,10 @@ pub struct Arm26 {
     /// Paths that cannot change: with the shoulder locked, those of the muscles that do
     /// not reach the forearm (computed once by the same solver, so bit-identical).
     fixed_path: [Option<PathState>; N_MUSCLES],
+    /// Body-frame slot vectors of each muscle's ellipses (`path::slots`, computed once).
+    slots: [[Vec2; N_ELLIPSES]; N_MUSCLES],
+    /// sin and cos of the locked shoulder angle (computed once, as `Pose::new` would).
+    shoulder_sin_cos: (f64, f64),
 }
 
 impl Arm26 {
@@ -138,11 +142,15 @@ impl Arm26 {
                 || p.ellipses.iter().any(|e| e.body == Body::Forearm);
             (locked && !on_forearm).then(|| path::solve(p, &pose))
         });
+        let slots = core::array::from_fn(|i| path::slots(&params.muscles[i].path));
+        let shoulder_sin_cos = params.options.shoulder_angle.sin_cos();
         Ok(Self {
             params,
             mtu,
             skeleton,
             fixed_path,
+            slots,
+            shoulder_sin_cos,
         })
     }
 
@@ -197,12 +205,23 @@ impl Arm26 {
         [w_s, x[state::OMEGA + 1]]
     }
 
+    /// The pose at joint angles `theta` (as `Pose::new`, with the locked shoulder's sin
+    /// and cos computed once).
+    #[inline]
+    fn pose(&self, theta: [f64; 2]) -> Pose {
+        if self.params.options.shoulder_locked {
+            Pose::with_shoulder_sin_cos(&self.params.skeleton, theta, self.shoulder_sin_cos)
+        } else {
+            Pose::new(&self.params.skeleton, theta)
+        }
+    }
+
     /// The path of muscle `i` at `pose`.
     #[inline]
     fn path(&self, i: usize, pose: &Pose) -> PathState {
         match &self.fixed_path[i] {
             Some(p) => *p,
-            None => path::solve(&self.params.muscles[i].path, pose),
+            None => path::solve_with_slots(&self.params.muscles[i].path, &self.slots[i], pose),
         }
     }
 
@@ -223,7 +242,7 @@ impl Arm26 {
         let opts = &self.params.options;
         let mut tau_mus = [0.0; 2];
         *dx = [0.0; state::N];
-        let pose = Pose::new(&self.params.skeleton, theta);
+        let pose = self.pose(theta);
         if opts.muscles {
             for i in 0..N_MUSCLES {
                 let mp = &self.params.muscles[i];
@@ -236,7 +255,7 @@ impl Arm26 {
                 let (length, dlength) = match &self.fixed_path[i] {
                     Some(p) => (p.length, p.dlength),
                     None => {
-                        let p = path::solve(&mp.path, &pose);
+                        let p = path::solve_with_slots(&mp.path, &self.slots[i], &pose);
                         (p.length, p.dlength)
                     }
                 };
@@ -274,7 +293,7 @@ impl Arm26 {
         let theta = self.angles(x);
         let omega = self.velocities(x);
         let opts = &self.params.options;
-        let pose = Pose::new(&self.params.skeleton, theta);
+        let pose = self.pose(theta);
         let mut ev = Evaluation {
             angle: theta,
             velocity: omega,

@@ -79,13 +79,24 @@ impl PathState {
 
 /// Computes the shortest path of `path` at `pose`.
 pub fn solve(path: &PathParams, pose: &Pose) -> PathState {
+    solve_with_slots(path, &slots(path), pose)
+}
+
+/// The body-frame slot vectors of the two ellipses of `path` (constant: computed once by
+/// a caller that solves the same path many times).
+pub fn slots(path: &PathParams) -> [Vec2; N_ELLIPSES] {
+    [path.ellipses[0].slot(), path.ellipses[1].slot()]
+}
+
+/// [`solve`] with the slot vectors `slot` = [`slots`]`(path)` given (bit-identical).
+pub fn solve_with_slots(path: &PathParams, slot: &[Vec2; N_ELLIPSES], pose: &Pose) -> PathState {
     let a = pose.world(path.origin.body, path.origin.p);
     let b = pose.world(path.insertion.body, path.insertion.p);
     let e = &path.ellipses;
     let c = [pose.world(e[0].body, e[0].r), pose.world(e[1].body, e[1].r)];
     let d = [
-        pose.direction(e[0].body, e[0].slot()),
-        pose.direction(e[1].body, e[1].slot()),
+        pose.direction(e[0].body, slot[0]),
+        pose.direction(e[1].body, slot[1]),
     ];
     let s = shortest(a, c, d, b);
     let points = [

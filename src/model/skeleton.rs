@@ -89,7 +89,17 @@ fn body_index(b: Body) -> usize {
 impl Pose {
     /// The pose for joint angles `theta` (flexion positive) [rad].
     pub fn new(sk: &SkeletonParams, theta: [f64; N_JOINTS]) -> Self {
-        let (ss, cs) = theta[0].sin_cos();
+        Self::with_shoulder_sin_cos(sk, theta, theta[0].sin_cos())
+    }
+
+    /// [`Pose::new`] with `theta[0].sin_cos()` given (bit-identical; for a locked
+    /// shoulder, whose angle never changes).
+    #[inline]
+    pub fn with_shoulder_sin_cos(
+        sk: &SkeletonParams,
+        theta: [f64; N_JOINTS],
+        (ss, cs): (f64, f64),
+    ) -> Self {
         let (sf, cf) = (theta[0] + theta[1]).sin_cos();
         let ua = [cs, ss];
         let fa = [cf, sf];
