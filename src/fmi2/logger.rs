@@ -49,7 +49,8 @@ pub struct Logger {
 unsafe impl Send for Logger {}
 
 impl Logger {
-    /// A logger for `name`; warnings and errors are on, debug messages follow `logging_on`.
+    /// A logger for `name`; every category is on except the debug one (logCalls), which
+    /// follows `logging_on`.
     pub fn new(
         callback: fmi2CallbackLogger,
         env: fmi2ComponentEnvironment,
@@ -89,11 +90,14 @@ impl Logger {
         unknown
     }
 
-    /// Sends `text` with `status` under `category`. Errors and fatal messages are always
-    /// sent: a failure must never be silent.
+    /// Sends `text` with `status` under `category`. A message that goes with a non-OK
+    /// status (fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal) is always sent, whatever
+    /// fmi2SetDebugLogging switched off: FMI 2.0 §2.1.3 says the logger "was called" for
+    /// each of them, and §2.1.5 makes fmi2SetDebugLogging control *debug* logging. The
+    /// category filter applies to the fmi2OK (debug) messages only.
     pub fn log(&self, status: fmi2Status, category: Category, text: &str) {
         let k = category as usize;
-        let forced = matches!(category, Category::Error | Category::Fatal);
+        let forced = status != FMI2_OK || matches!(category, Category::Error | Category::Fatal);
         if !(forced || self.enabled[k]) {
             return;
         }
