@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{df691a8f-a5b7-c35c-f3cc-f9f73ec06791}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{f6da56c6-8e16-7a59-619d-fd8218fc990e}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Arm26" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="s">
@@ -78,22 +78,22 @@
       <Real min="0" max="1" start="0.1" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.external_torque" valueReference="7" description="external torque on the joint (perturbation, exoskeleton), flexion positive" causality="input" variability="continuous">
-      <Real unit="N.m" start="0" />
+      <Real unit="N.m" min="-1000" max="1000" start="0" />
     </ScalarVariable>
     <ScalarVariable name="elbow.external_torque" valueReference="8" description="external torque on the joint (perturbation, exoskeleton), flexion positive" causality="input" variability="continuous">
-      <Real unit="N.m" start="0" />
+      <Real unit="N.m" min="-1000" max="1000" start="0" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.extra_damping" valueReference="9" description="extra viscous damping on the joint, torque -b*velocity" causality="input" variability="continuous">
-      <Real unit="N.m.s/rad" start="0" />
+      <Real unit="N.m.s/rad" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="elbow.extra_damping" valueReference="10" description="extra viscous damping on the joint, torque -b*velocity" causality="input" variability="continuous">
-      <Real unit="N.m.s/rad" start="0" />
+      <Real unit="N.m.s/rad" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.extra_inertia" valueReference="11" description="extra rotational inertia carried by the distal segment (total must stay positive)" causality="input" variability="continuous">
-      <Real unit="kg.m2" start="0" />
+      <Real unit="kg.m2" min="-10" max="10" start="0" />
     </ScalarVariable>
     <ScalarVariable name="elbow.extra_inertia" valueReference="12" description="extra rotational inertia carried by the distal segment (total must stay positive)" causality="input" variability="continuous">
-      <Real unit="kg.m2" start="0" />
+      <Real unit="kg.m2" min="-10" max="10" start="0" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.angle" valueReference="100" description="joint angle, flexion (anteversion) positive" causality="output" variability="continuous">
       <Real unit="rad" />
@@ -525,511 +525,511 @@
       <Boolean start="true" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.locked_angle" valueReference="5010" description="shoulder anteversion angle when locked (paper: 30 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988" />
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="5011" description="relative tolerance of the integrator (absolute: 1e-3 of it)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.000000000001" max="0.01" start="0.000001" />
     </ScalarVariable>
     <ScalarVariable name="gravity_acceleration" valueReference="5016" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.80665" />
+      <Real unit="m/s2" min="0" max="100" start="9.80665" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.initial_angle" valueReference="5012" description="initial shoulder angle (ignored when locked)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988" />
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
     </ScalarVariable>
     <ScalarVariable name="elbow.initial_angle" valueReference="5013" description="initial elbow flexion angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="1.0471975511965976" />
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.0471975511965976" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.initial_velocity" valueReference="5014" description="initial shoulder velocity (ignored when locked)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0" />
+      <Real unit="rad/s" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="elbow.initial_velocity" valueReference="5015" description="initial elbow velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0" />
+      <Real unit="rad/s" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.damping" valueReference="5017" description="passive viscous shoulder damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0" />
+      <Real unit="N.m.s/rad" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="elbow.damping" valueReference="5018" description="passive viscous elbow damping (e.g. the exoskeleton&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0" />
+      <Real unit="N.m.s/rad" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="upper_arm.added_inertia" valueReference="5019" description="rotational inertia added to the upper arm (exoskeleton)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0" />
+      <Real unit="kg.m2" min="-10" max="10" start="0" />
     </ScalarVariable>
     <ScalarVariable name="forearm.added_inertia" valueReference="5020" description="rotational inertia added to the forearm (exoskeleton, Bhanpuri 2014)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0" />
+      <Real unit="kg.m2" min="-10" max="10" start="0" />
     </ScalarVariable>
     <ScalarVariable name="upper_arm.mass" valueReference="5030" description="upper_arm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="2.1" />
+      <Real unit="kg" min="0" max="100" start="2.1" />
     </ScalarVariable>
     <ScalarVariable name="upper_arm.com" valueReference="5031" description="upper_arm distance of the CoM from the proximal joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.146" />
+      <Real unit="m" min="0" max="2" start="0.146" />
     </ScalarVariable>
     <ScalarVariable name="upper_arm.length" valueReference="5032" description="upper_arm joint-to-joint length (forearm: to the wrist)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.335" />
+      <Real unit="m" min="0" max="2" start="0.335" />
     </ScalarVariable>
     <ScalarVariable name="upper_arm.inertia" valueReference="5033" description="upper_arm moment of inertia about the CoM" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.024" />
+      <Real unit="kg.m2" min="0.000001" max="10" start="0.024" />
     </ScalarVariable>
     <ScalarVariable name="forearm.mass" valueReference="5040" description="forearm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="1.65" />
+      <Real unit="kg" min="0" max="100" start="1.65" />
     </ScalarVariable>
     <ScalarVariable name="forearm.com" valueReference="5041" description="forearm distance of the CoM from the proximal joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.179" />
+      <Real unit="m" min="0" max="2" start="0.179" />
     </ScalarVariable>
     <ScalarVariable name="forearm.length" valueReference="5042" description="forearm joint-to-joint length (forearm: to the wrist)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.263" />
+      <Real unit="m" min="0" max="2" start="0.263" />
     </ScalarVariable>
     <ScalarVariable name="forearm.inertia" valueReference="5043" description="forearm moment of inertia about the CoM" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.025" />
+      <Real unit="kg.m2" min="0.000001" max="10" start="0.025" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.F_max" valueReference="6000" description="Shoulder_Anteversion: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="838" />
+      <Real unit="N" min="1" max="100000" start="838" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.l_CE_opt" valueReference="6001" description="Shoulder_Anteversion: optimal CE length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.134" />
+      <Real unit="m" min="0.001" max="1" start="0.134" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_W_des" valueReference="6002" description="Shoulder_Anteversion: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_W_asc" valueReference="6003" description="Shoulder_Anteversion: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.nu_CE_des" valueReference="6004" description="Shoulder_Anteversion: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.nu_CE_asc" valueReference="6005" description="Shoulder_Anteversion: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.A_rel0" valueReference="6006" description="Shoulder_Anteversion: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2" />
+      <Real min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.B_rel0" valueReference="6007" description="Shoulder_Anteversion: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="2" />
+      <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.S_e" valueReference="6008" description="Shoulder_Anteversion: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.F_e" valueReference="6009" description="Shoulder_Anteversion: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.L_PEE0" valueReference="6010" description="Shoulder_Anteversion: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.95" />
+      <Real min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.nu_PEE" valueReference="6011" description="Shoulder_Anteversion: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" />
+      <Real min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.F_PEE_rel" valueReference="6012" description="Shoulder_Anteversion: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.l_SEE0" valueReference="6013" description="Shoulder_Anteversion: SEE rest length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.039" />
+      <Real unit="m" min="0.001" max="1" start="0.039" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_U_SEE_nll" valueReference="6014" description="Shoulder_Anteversion: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0425" />
+      <Real min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_U_SEE_l" valueReference="6015" description="Shoulder_Anteversion: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.017" />
+      <Real min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_F_SEE0" valueReference="6016" description="Shoulder_Anteversion: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="335.20000000000005" />
+      <Real unit="N" min="0.01" max="100000" start="335.20000000000005" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.D_SE" valueReference="6017" description="Shoulder_Anteversion: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" />
+      <Real min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.R_SE" valueReference="6018" description="Shoulder_Anteversion: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01" />
+      <Real min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_m" valueReference="6050" description="Shoulder_Anteversion: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="11.3" />
+      <Real unit="1/s" min="0.1" max="100" start="11.3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_c" valueReference="6051" description="Shoulder_Anteversion: Hatze constant c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mol/l" start="0.000137" />
+      <Real unit="mol/l" min="0.0000001" max="0.01" start="0.000137" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_eta" valueReference="6052" description="Shoulder_Anteversion: Hatze constant eta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="l/mol" start="52700" />
+      <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_k" valueReference="6053" description="Shoulder_Anteversion: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9" />
+      <Real min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.q0" valueReference="6054" description="Shoulder_Anteversion: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" />
+      <Real min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_nu" valueReference="6055" description="Shoulder_Anteversion: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_max" valueReference="6100" description="Shoulder_Retroversion: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1207" />
+      <Real unit="N" min="1" max="100000" start="1207" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.l_CE_opt" valueReference="6101" description="Shoulder_Retroversion: optimal CE length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.14" />
+      <Real unit="m" min="0.001" max="1" start="0.14" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_W_des" valueReference="6102" description="Shoulder_Retroversion: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_W_asc" valueReference="6103" description="Shoulder_Retroversion: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.nu_CE_des" valueReference="6104" description="Shoulder_Retroversion: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.nu_CE_asc" valueReference="6105" description="Shoulder_Retroversion: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.A_rel0" valueReference="6106" description="Shoulder_Retroversion: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2" />
+      <Real min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.B_rel0" valueReference="6107" description="Shoulder_Retroversion: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="2" />
+      <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.S_e" valueReference="6108" description="Shoulder_Retroversion: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_e" valueReference="6109" description="Shoulder_Retroversion: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.L_PEE0" valueReference="6110" description="Shoulder_Retroversion: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.95" />
+      <Real min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.nu_PEE" valueReference="6111" description="Shoulder_Retroversion: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" />
+      <Real min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_PEE_rel" valueReference="6112" description="Shoulder_Retroversion: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.l_SEE0" valueReference="6113" description="Shoulder_Retroversion: SEE rest length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.066" />
+      <Real unit="m" min="0.001" max="1" start="0.066" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_U_SEE_nll" valueReference="6114" description="Shoulder_Retroversion: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0425" />
+      <Real min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_U_SEE_l" valueReference="6115" description="Shoulder_Retroversion: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.017" />
+      <Real min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_F_SEE0" valueReference="6116" description="Shoulder_Retroversion: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="482.8" />
+      <Real unit="N" min="0.01" max="100000" start="482.8" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.D_SE" valueReference="6117" description="Shoulder_Retroversion: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" />
+      <Real min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.R_SE" valueReference="6118" description="Shoulder_Retroversion: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01" />
+      <Real min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_m" valueReference="6150" description="Shoulder_Retroversion: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="11.3" />
+      <Real unit="1/s" min="0.1" max="100" start="11.3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_c" valueReference="6151" description="Shoulder_Retroversion: Hatze constant c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mol/l" start="0.000137" />
+      <Real unit="mol/l" min="0.0000001" max="0.01" start="0.000137" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_eta" valueReference="6152" description="Shoulder_Retroversion: Hatze constant eta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="l/mol" start="52700" />
+      <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_k" valueReference="6153" description="Shoulder_Retroversion: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9" />
+      <Real min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.q0" valueReference="6154" description="Shoulder_Retroversion: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" />
+      <Real min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_nu" valueReference="6155" description="Shoulder_Retroversion: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_max" valueReference="6200" description="Elbow_flexor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1420" />
+      <Real unit="N" min="1" max="100000" start="1420" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.l_CE_opt" valueReference="6201" description="Elbow_flexor: optimal CE length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.092" />
+      <Real unit="m" min="0.001" max="1" start="0.092" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_W_des" valueReference="6202" description="Elbow_flexor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_W_asc" valueReference="6203" description="Elbow_flexor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.nu_CE_des" valueReference="6204" description="Elbow_flexor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.nu_CE_asc" valueReference="6205" description="Elbow_flexor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.A_rel0" valueReference="6206" description="Elbow_flexor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2" />
+      <Real min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.B_rel0" valueReference="6207" description="Elbow_flexor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="2" />
+      <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.S_e" valueReference="6208" description="Elbow_flexor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_e" valueReference="6209" description="Elbow_flexor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.L_PEE0" valueReference="6210" description="Elbow_flexor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.95" />
+      <Real min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.nu_PEE" valueReference="6211" description="Elbow_flexor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" />
+      <Real min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_PEE_rel" valueReference="6212" description="Elbow_flexor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.l_SEE0" valueReference="6213" description="Elbow_flexor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.182" />
+      <Real unit="m" min="0.001" max="1" start="0.182" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_U_SEE_nll" valueReference="6214" description="Elbow_flexor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0425" />
+      <Real min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_U_SEE_l" valueReference="6215" description="Elbow_flexor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.017" />
+      <Real min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_F_SEE0" valueReference="6216" description="Elbow_flexor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="568" />
+      <Real unit="N" min="0.01" max="100000" start="568" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.D_SE" valueReference="6217" description="Elbow_flexor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" />
+      <Real min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.R_SE" valueReference="6218" description="Elbow_flexor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01" />
+      <Real min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_m" valueReference="6250" description="Elbow_flexor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="11.3" />
+      <Real unit="1/s" min="0.1" max="100" start="11.3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_c" valueReference="6251" description="Elbow_flexor: Hatze constant c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mol/l" start="0.000137" />
+      <Real unit="mol/l" min="0.0000001" max="0.01" start="0.000137" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_eta" valueReference="6252" description="Elbow_flexor: Hatze constant eta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="l/mol" start="52700" />
+      <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_k" valueReference="6253" description="Elbow_flexor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9" />
+      <Real min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.q0" valueReference="6254" description="Elbow_flexor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" />
+      <Real min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_nu" valueReference="6255" description="Elbow_flexor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_max" valueReference="6300" description="Elbow_extensor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="1550" />
+      <Real unit="N" min="1" max="100000" start="1550" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.l_CE_opt" valueReference="6301" description="Elbow_extensor: optimal CE length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.093" />
+      <Real unit="m" min="0.001" max="1" start="0.093" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_W_des" valueReference="6302" description="Elbow_extensor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_W_asc" valueReference="6303" description="Elbow_extensor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.nu_CE_des" valueReference="6304" description="Elbow_extensor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.nu_CE_asc" valueReference="6305" description="Elbow_extensor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.A_rel0" valueReference="6306" description="Elbow_extensor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2" />
+      <Real min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.B_rel0" valueReference="6307" description="Elbow_extensor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="2" />
+      <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.S_e" valueReference="6308" description="Elbow_extensor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_e" valueReference="6309" description="Elbow_extensor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.L_PEE0" valueReference="6310" description="Elbow_extensor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.95" />
+      <Real min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.nu_PEE" valueReference="6311" description="Elbow_extensor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" />
+      <Real min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_PEE_rel" valueReference="6312" description="Elbow_extensor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.l_SEE0" valueReference="6313" description="Elbow_extensor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.187" />
+      <Real unit="m" min="0.001" max="1" start="0.187" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_U_SEE_nll" valueReference="6314" description="Elbow_extensor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0425" />
+      <Real min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_U_SEE_l" valueReference="6315" description="Elbow_extensor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.017" />
+      <Real min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_F_SEE0" valueReference="6316" description="Elbow_extensor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="620" />
+      <Real unit="N" min="0.01" max="100000" start="620" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.D_SE" valueReference="6317" description="Elbow_extensor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" />
+      <Real min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.R_SE" valueReference="6318" description="Elbow_extensor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01" />
+      <Real min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_m" valueReference="6350" description="Elbow_extensor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="11.3" />
+      <Real unit="1/s" min="0.1" max="100" start="11.3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_c" valueReference="6351" description="Elbow_extensor: Hatze constant c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mol/l" start="0.000137" />
+      <Real unit="mol/l" min="0.0000001" max="0.01" start="0.000137" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_eta" valueReference="6352" description="Elbow_extensor: Hatze constant eta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="l/mol" start="52700" />
+      <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_k" valueReference="6353" description="Elbow_extensor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9" />
+      <Real min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.q0" valueReference="6354" description="Elbow_extensor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" />
+      <Real min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_nu" valueReference="6355" description="Elbow_extensor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_max" valueReference="6400" description="biart_flexor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="414" />
+      <Real unit="N" min="1" max="100000" start="414" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.l_CE_opt" valueReference="6401" description="biart_flexor: optimal CE length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.151" />
+      <Real unit="m" min="0.001" max="1" start="0.151" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_W_des" valueReference="6402" description="biart_flexor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_W_asc" valueReference="6403" description="biart_flexor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.nu_CE_des" valueReference="6404" description="biart_flexor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.nu_CE_asc" valueReference="6405" description="biart_flexor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.A_rel0" valueReference="6406" description="biart_flexor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2" />
+      <Real min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.B_rel0" valueReference="6407" description="biart_flexor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="2" />
+      <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.S_e" valueReference="6408" description="biart_flexor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_e" valueReference="6409" description="biart_flexor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.L_PEE0" valueReference="6410" description="biart_flexor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.95" />
+      <Real min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.nu_PEE" valueReference="6411" description="biart_flexor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" />
+      <Real min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_PEE_rel" valueReference="6412" description="biart_flexor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.l_SEE0" valueReference="6413" description="biart_flexor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.245" />
+      <Real unit="m" min="0.001" max="1" start="0.245" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_U_SEE_nll" valueReference="6414" description="biart_flexor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0425" />
+      <Real min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_U_SEE_l" valueReference="6415" description="biart_flexor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.017" />
+      <Real min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_F_SEE0" valueReference="6416" description="biart_flexor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="165.60000000000002" />
+      <Real unit="N" min="0.01" max="100000" start="165.60000000000002" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.D_SE" valueReference="6417" description="biart_flexor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" />
+      <Real min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.R_SE" valueReference="6418" description="biart_flexor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01" />
+      <Real min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_m" valueReference="6450" description="biart_flexor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="11.3" />
+      <Real unit="1/s" min="0.1" max="100" start="11.3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_c" valueReference="6451" description="biart_flexor: Hatze constant c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mol/l" start="0.000137" />
+      <Real unit="mol/l" min="0.0000001" max="0.01" start="0.000137" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_eta" valueReference="6452" description="biart_flexor: Hatze constant eta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="l/mol" start="52700" />
+      <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_k" valueReference="6453" description="biart_flexor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9" />
+      <Real min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.q0" valueReference="6454" description="biart_flexor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" />
+      <Real min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_nu" valueReference="6455" description="biart_flexor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_max" valueReference="6500" description="biart_extensor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="603" />
+      <Real unit="N" min="1" max="100000" start="603" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.l_CE_opt" valueReference="6501" description="biart_extensor: optimal CE length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.152" />
+      <Real unit="m" min="0.001" max="1" start="0.152" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_W_des" valueReference="6502" description="biart_extensor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_W_asc" valueReference="6503" description="biart_extensor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.45" />
+      <Real min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.nu_CE_des" valueReference="6504" description="biart_extensor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.nu_CE_asc" valueReference="6505" description="biart_extensor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.A_rel0" valueReference="6506" description="biart_extensor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2" />
+      <Real min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.B_rel0" valueReference="6507" description="biart_extensor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="2" />
+      <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.S_e" valueReference="6508" description="biart_extensor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_e" valueReference="6509" description="biart_extensor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5" />
+      <Real min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.L_PEE0" valueReference="6510" description="biart_extensor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.95" />
+      <Real min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.nu_PEE" valueReference="6511" description="biart_extensor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5" />
+      <Real min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_PEE_rel" valueReference="6512" description="biart_extensor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2" />
+      <Real min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.l_SEE0" valueReference="6513" description="biart_extensor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.26" />
+      <Real unit="m" min="0.001" max="1" start="0.26" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_U_SEE_nll" valueReference="6514" description="biart_extensor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0425" />
+      <Real min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_U_SEE_l" valueReference="6515" description="biart_extensor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.017" />
+      <Real min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_F_SEE0" valueReference="6516" description="biart_extensor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="241.20000000000002" />
+      <Real unit="N" min="0.01" max="100000" start="241.20000000000002" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.D_SE" valueReference="6517" description="biart_extensor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" />
+      <Real min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.R_SE" valueReference="6518" description="biart_extensor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.01" />
+      <Real min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_m" valueReference="6550" description="biart_extensor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="11.3" />
+      <Real unit="1/s" min="0.1" max="100" start="11.3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_c" valueReference="6551" description="biart_extensor: Hatze constant c" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mol/l" start="0.000137" />
+      <Real unit="mol/l" min="0.0000001" max="0.01" start="0.000137" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_eta" valueReference="6552" description="biart_extensor: Hatze constant eta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="l/mol" start="52700" />
+      <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_k" valueReference="6553" description="biart_extensor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9" />
+      <Real min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.q0" valueReference="6554" description="biart_extensor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" />
+      <Real min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_nu" valueReference="6555" description="biart_extensor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3" />
+      <Real min="0.1" max="10" start="3" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -11,7 +11,7 @@
 #include "fmi2Functions.h"
 
 /* GUID of this build's modelDescription.xml: pass it to fmi2Instantiate. */
-#define ARM26_GUID "{df691a8f-a5b7-c35c-f3cc-f9f73ec06791}"
+#define ARM26_GUID "{f6da56c6-8e16-7a59-619d-fd8218fc990e}"
 
 
 /**
@@ -318,6 +318,13 @@ fmi2Component fmi2Instantiate(fmi2String instanceName,
 
 /**
  * Frees an instance (NULL is ignored); the pointer is invalid afterwards.
+ *
+ * FMU states are not owned by the instance that made them: any Arm26 instance can
+ * restore, serialize or free them (fmi2SetFMUstate), so fmi2FreeInstance leaves the
+ * states alone and they stay valid. Each must be freed once with fmi2FreeFMUstate (with
+ * any live instance); a state the master never frees is the master's leak (the fuzzer
+ * frees every state it holds before its last instance, and valgrind finds no definite
+ * leak).
  *
  * # Safety
  * Pointers must be NULL or valid as the FMI 2.0 standard describes for this function.

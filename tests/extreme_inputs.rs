@@ -564,8 +564,10 @@ fn damping_plus_10_stays_bounded() {
 }
 
 /// Expectation: a clean step error. −10 N m s/rad grows any motion by e^(t · 10/0.078 s⁻¹);
-/// the elbow runs away (finite outputs, thousands of turns) until a call exhausts its step
-/// budget, within the first second: fmi2Error with the time and the cause.
+/// the elbow runs away until the first step that ends beyond the joint-speed bound of
+/// 1000 rad/s (`MAX_JOINT_SPEED`), within the first second: fmi2Error naming the time,
+/// the quantity and its value. (Before the bound, the run went on with fmi2OK to 2.1e6
+/// rad/s until a call exhausted its step budget.)
 #[test]
 fn damping_minus_10_fails_cleanly() {
     let o = expect(
@@ -575,7 +577,66 @@ fn damping_minus_10_fails_cleanly() {
     );
     assert!(o.time < 1.0, "failed at {}", o.time);
     let e = o.error.unwrap();
-    assert!(e.contains("integration failed at t = "), "{e}");
+    assert!(
+        e.contains("elbow.velocity = ") && e.contains("beyond the bound ±1e3 rad/s"),
+        "{e}"
+    );
+}
+
+/// Expectation: a clean step error in bounded wall time. A total forearm inertia of 1e-6
+/// of nominal with ±100 N m used to spin the elbow to about 1e6 rad/s with fmi2OK, each
+/// call inside its step budget, about a minute of wall time per simulated second; now the
+/// first step beyond 1000 rad/s fails.
+#[test]
+fn near_zero_forearm_inertia_with_100_nm_fails_quickly() {
+    for tau in [100.0, -100.0] {
+        let started = Instant::now();
+        let o = expect(
+            &format!("forearm inertia x 1e-6, {tau:+} N m elbow, up to 1 s"),
+            Case::new(Stim::Reference, 1e-3, 1000)
+                .input(
+                    ARM26_VR_EXTRA_INERTIA + ELBOW,
+                    -(1.0 - 1e-6) * forearm_inertia(),
+                )
+                .input(ARM26_VR_EXTERNAL_TORQUE + ELBOW, tau),
+            Class::StepError,
+        );
+        let e = o.error.unwrap();
+        assert!(e.contains("beyond the bound"), "{e}");
+        assert!(o.time < 0.01, "failed at {}", o.time);
+        let wall = started.elapsed();
+        assert!(wall < Duration::from_secs(10), "{wall:?}");
+    }
+}
+
+/// Expectation: refused. Joint inputs outside their declared range (external torque
+/// ±1000 N m, extra damping ±100 N m s/rad, extra inertia ±10 kg m²) are refused by
+/// fmi2SetReal with a log line naming the variable, the value and the range; the run goes
+/// on bounded with the previous value.
+#[test]
+fn joint_inputs_beyond_their_declared_range_are_refused() {
+    for (vr, v, name) in [
+        (
+            ARM26_VR_EXTERNAL_TORQUE + ELBOW,
+            1e200,
+            "elbow.external_torque",
+        ),
+        (
+            ARM26_VR_EXTERNAL_TORQUE + ELBOW,
+            -1001.0,
+            "elbow.external_torque",
+        ),
+        (ARM26_VR_EXTRA_DAMPING + ELBOW, -1e6, "elbow.extra_damping"),
+        (ARM26_VR_EXTRA_INERTIA + ELBOW, 11.0, "elbow.extra_inertia"),
+    ] {
+        let o = expect(
+            &format!("{name} = {v:e}"),
+            Case::new(Stim::Reference, 1e-3, 100).input(vr, v),
+            Class::InputRefused,
+        );
+        let e = o.error.unwrap();
+        assert!(e.contains(name) && e.contains("declared range"), "{e}");
+    }
 }
 
 // ---------------------------------------------------------------------------------------

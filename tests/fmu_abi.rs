@@ -277,11 +277,19 @@ fn non_finite_values_are_refused_and_the_state_is_unchanged() {
             &[ARM26_VR_MUSCLE_PARAMS + 2 * ARM26_VR_MUSCLE_STRIDE + 1],
             &[-0.1],
         ),
-        "Elbow_flexor.l_ce_opt",
+        "Elbow_flexor.l_CE_opt = -1e-1 is outside its declared range [1e-3, 1e0] m",
     );
     expect_error(
         j.set_real(&[ARM26_VR_TOLERANCE], &[0.5]),
-        "above its maximum",
+        "tolerance = 5e-1 is outside its declared range [1e-12, 1e-2]",
+    );
+    // huge or tiny but finite values are outside the declared ranges too
+    expect_error(
+        j.set_real(
+            &[ARM26_VR_MUSCLE_PARAMS + 2 * ARM26_VR_MUSCLE_STRIDE],
+            &[5e-324],
+        ),
+        "Elbow_flexor.F_max = 5e-324 is outside its declared range [1e0, 1e5] N",
     );
     expect_error(
         j.set_real(&[ARM26_VR_FOREARM + 3], &[0.0]),
@@ -301,11 +309,13 @@ fn out_of_range_stimulation_is_clamped_with_a_warning() {
     i.get_real(&[ARM26_VR_STIMULATION + 2, seen], &mut v)
         .expect("get");
     assert_eq!(v, [1.0, 1.0]);
-    // with the warning category off the value is still clamped, silently
+    // with the warning category off the warning is still logged: a non-OK status always
+    // comes with its message (FMI 2.0 §2.1.3); the categories filter debug messages only
     i.set_debug_logging(false, &["logStatusWarning"])
         .expect("categories");
     let (s, log) = status(i.set_real(&[ARM26_VR_STIMULATION + 2], &[-3.0]));
-    assert_eq!((s, log.as_str()), (1, ""));
+    assert_eq!(s, 1, "fmi2Warning");
+    assert!(log.contains("clamped to 0"), "{log}");
     // a '%' in a message reaches the host intact (logged as "%s", text)
     expect_error(i.set_debug_logging(true, &["100%d%s%n"]), "100%d%s%n");
 }
@@ -387,4 +397,37 @@ fn an_integrator_failure_is_an_error_with_time_and_cause_and_keeps_the_state() {
     i.set_state(&state).expect("restore");
     i.do_step(0.01, 0.01).expect("continue after restoring");
     i.free_state(state).expect("free");
+}
+
+/// fmi2SetupExperiment's tolerance becomes the `tolerance` parameter (which reads back the
+/// tolerance in use); outside the parameter's declared range [1e-12, 1e-2] it is clamped
+/// into it with fmi2Warning and a log line naming both values.
+#[test]
+fn a_setup_tolerance_outside_the_parameter_range_is_clamped_with_a_warning() {
+    let fmu = common::load_fmu();
+    let mut i = fmu.instantiate("tol", false, false).expect("instance");
+    let mut v = [0.0];
+    for (tol, want, warned) in [
+        (1e-3, 1e-3, false),
+        (0.5, 1e-2, true),
+        (1e-300, 1e-12, true),
+    ] {
+        i.reset().expect("reset");
+        let (s, log) = status(i.setup_experiment(Some(tol), 0.0, None));
+        assert_eq!(s, i32::from(warned), "{tol:e}: {log}");
+        if warned {
+            assert!(
+                log.contains(&format!("tolerance = {tol:e}")) && log.contains(&format!("{want:e}")),
+                "{log}"
+            );
+        }
+        i.enter_initialization_mode().expect("enter");
+        i.get_real(&[ARM26_VR_TOLERANCE], &mut v).expect("get");
+        assert_eq!(v[0], want, "{tol:e}");
+        i.exit_initialization_mode().expect("exit");
+        i.do_step(0.0, 0.01).expect("step");
+    }
+    // outside (0, 1) it is refused, as before
+    i.reset().expect("reset");
+    expect_error(i.setup_experiment(Some(0.0), 0.0, None), "tolerance = 0");
 }

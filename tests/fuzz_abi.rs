@@ -19,7 +19,8 @@
 //!   longest communication step [s] (default 10 in a long run, 0.5 in the short runs; 0.01
 //!   keeps valgrind/ASan runs fast);
 //! - `ARM26_FUZZ_STRICT=1`: the known deviations from the standard (`oracle::Deviation`)
-//!   fail too; `ARM26_FUZZ_TRACE=1`: every call on stderr; `ARM26_FUZZ_REPORT=FILE`.
+//!   fail too, except the deliberate, documented ones (fmi2Error for an unavailable
+//!   status kind); `ARM26_FUZZ_TRACE=1`: every call on stderr; `ARM26_FUZZ_REPORT=FILE`.
 //!
 //! A failure prints the seed, the call number and the calls before it: rerun with that seed,
 //! `ARM26_FUZZ_CALLS` = the call number and `ARM26_FUZZ_TRACE=1` (and `-- --nocapture`) to
@@ -297,8 +298,9 @@ fn corpus_is_refused() {
     unsafe { (api.free_instance)(c) };
 }
 
-/// With ARM26_FUZZ_STRICT the known deviations are failures: the same seed gives one
-/// violation per counted deviation, so the oracle's reports are real and not switched off.
+/// With ARM26_FUZZ_STRICT the known deviations are failures, but the deliberate ones: the
+/// same seed gives one violation per counted non-deliberate deviation, and the deliberate
+/// ones are still detected and counted (so the detection is live, not switched off).
 /// It also checks that a seed replays the same calls: nothing the generator decides may
 /// depend on wall time (an earlier heuristic did, and diverged on a loaded CI machine).
 #[test]
@@ -313,7 +315,18 @@ fn strict_mode_turns_deviations_into_failures() {
     cfg.strict = true;
     cfg.max_violations = usize::MAX;
     let strict = Fuzzer::new(&t.loaded.api, &t.model, cfg, &corpus).run();
-    let counted: u64 = lenient.deviations.values().sum();
+    let counted: u64 = lenient
+        .deviations
+        .iter()
+        .filter(|(d, _)| !d.deliberate())
+        .map(|(_, n)| n)
+        .sum();
+    let deliberate: u64 = lenient.deviations.values().sum::<u64>() - counted;
+    assert!(
+        deliberate > 0,
+        "no deliberate deviation detected: {}",
+        lenient.report()
+    );
     assert!(lenient.violations.is_empty(), "{}", lenient.report());
     assert_eq!(
         lenient.per_func, strict.per_func,
@@ -424,6 +437,27 @@ fn regenerate_corpus() {
         (
             "reject-no-simulation-but-data.bin",
             with(&|p| p[flag_at] = 0),
+        ),
+        // finite values the setters or every fmi2DoStep would refuse (settings in
+        // variable-table order: the six stimulations, then the external torques)
+        (
+            "reject-stimulation-out-of-range.bin",
+            with(&|p| p[18..26].copy_from_slice(&1.5f64.to_le_bytes())),
+        ),
+        (
+            "reject-torque-out-of-range.bin",
+            with(&|p| p[18 + 8 * 7..18 + 8 * 8].copy_from_slice(&1e200f64.to_le_bytes())),
+        ),
+        (
+            "reject-runaway-velocity.bin",
+            with(&|p| {
+                let at = flag_at + 9 + 8 * 3; // x[3]: the elbow velocity
+                p[at..at + 8].copy_from_slice(&1e199f64.to_le_bytes())
+            }),
+        ),
+        (
+            "reject-time-before-start.bin",
+            with(&|p| p[flag_at + 1..flag_at + 9].copy_from_slice(&(-1.0f64).to_le_bytes())),
         ),
     ];
     for (name, bytes) in files {

@@ -168,6 +168,13 @@ fn silence_panic_messages() {
 
 /// Frees an instance (NULL is ignored); the pointer is invalid afterwards.
 ///
+/// FMU states are not owned by the instance that made them: any Arm26 instance can
+/// restore, serialize or free them (fmi2SetFMUstate), so fmi2FreeInstance leaves the
+/// states alone and they stay valid. Each must be freed once with fmi2FreeFMUstate (with
+/// any live instance); a state the master never frees is the master's leak (the fuzzer
+/// frees every state it holds before its last instance, and valgrind finds no definite
+/// leak).
+///
 /// # Safety
 /// Pointers must be NULL or valid as the FMI 2.0 standard describes for this function.
 #[unsafe(no_mangle)]
@@ -702,6 +709,18 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 /// A capability Arm26 does not declare: log and refuse.
+///
+/// The status queries (fmi2GetStatus, fmi2Get{Real,Integer,Boolean,String}Status) use it
+/// for every kind they cannot answer. This is a deliberate deviation from FMI 2.0
+/// §4.2.3 ("If a status is required which cannot be retrieved by the slave it returns
+/// fmi2Discard"; §2.1.3 lists fmiGetXXXStatus among the functions that may return
+/// fmi2Discard) in favour of the project checklist (`shared/spec/fmi2-checklist.md` §1:
+/// "Functions for unsupported capabilities (... asynchronous status) must exist, log a
+/// message, and return fmi2Error"), which is what the Reference FMUs and most exporters do
+/// too: a master that asks a synchronous FMU for an asynchronous status has a bug worth an
+/// error. fmi2LastSuccessfulTime (fmi2GetRealStatus) and fmi2Terminated
+/// (fmi2GetBooleanStatus) are answered. `tests/fuzz/oracle.rs` counts it as the one
+/// deliberate `Deviation`.
 fn unsupported(c: fmi2Component, call: Call, what: &str) -> fmi2Status {
     let text = format!("{} is not supported by Arm26 ({what})", call.name());
     with_instance(c, call, |inst| {

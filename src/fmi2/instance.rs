@@ -7,7 +7,8 @@ use super::ffi::{fmi2Status, FMI2_ERROR, FMI2_OK, FMI2_WARNING};
 use super::logger::{Category, Logger};
 use super::state_machine::State;
 use super::variables::{self, Access, Causality, Config, InputSlot, Tables, Type, Variable};
-use crate::model::{Arm26, Evaluation, Inputs};
+use super::vr::ARM26_VR_TOLERANCE;
+use crate::model::{state, Arm26, Evaluation, Inputs, JOINT_NAMES, N_JOINTS};
 use crate::simulation::{InitialConditions, SavedState, Simulation};
 use crate::solver::Control;
 use std::sync::Arc;
@@ -28,6 +29,65 @@ impl FmiError {
             message: message.into(),
         }
     }
+}
+
+/// Bound of the joint speeds [rad/s] after every communication step (and in a restored FMU
+/// state): 1000 rad/s is 160 turns per second, 20–50 times the fastest human arm
+/// movements and above the ±100 N m spins of `tests/extreme_inputs.rs` (≤ 685 rad/s). A
+/// faster joint is a runaway (negative damping, a total inertia near zero, …): the step
+/// fails with fmi2Error instead of being continued until the outputs overflow.
+pub const MAX_JOINT_SPEED: f64 = 1e3;
+
+/// Bound of the joint angles [rad] (the model has no joint limits; 1e6 rad is about
+/// 160 000 turns, beyond anything a bounded speed reaches in a realistic run).
+pub const MAX_JOINT_ANGLE: f64 = 1e6;
+
+/// Whether a simulation and its evaluation are physical: every state component and every
+/// output finite, the joint speeds within ±[`MAX_JOINT_SPEED`] and the angles within
+/// ±[`MAX_JOINT_ANGLE`]. The error names the quantity and its value.
+pub fn check_physical(sim: &Simulation, ev: &Evaluation, tables: &Tables) -> Result<(), String> {
+    let x = sim.state();
+    if let Some((k, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(format!("state component {k} = {v} is not finite"));
+    }
+    for (j, joint) in JOINT_NAMES.iter().enumerate().take(N_JOINTS) {
+        let w = x[state::OMEGA + j];
+        if w.abs() > MAX_JOINT_SPEED {
+            return Err(format!(
+                "{joint}.velocity = {w:e} rad/s is beyond the bound ±{MAX_JOINT_SPEED:e} rad/s (a runaway)"
+            ));
+        }
+        let a = x[state::THETA + j];
+        if a.abs() > MAX_JOINT_ANGLE {
+            return Err(format!(
+                "{joint}.angle = {a:e} rad is beyond the bound ±{MAX_JOINT_ANGLE:e} rad (a runaway)"
+            ));
+        }
+    }
+    for var in tables.vars() {
+        if let Some(v) = variables::read_output(var, ev).filter(|v| !v.is_finite()) {
+            return Err(format!("{} = {v} is not finite", var.name));
+        }
+    }
+    Ok(())
+}
+
+/// The checks of fmi2SetupExperiment on the start and stop time (also applied to a
+/// deserialized FMU state).
+pub fn check_times(start: f64, stop: Option<f64>) -> Result<(), FmiError> {
+    if !start.is_finite() {
+        return Err(FmiError::error(format!(
+            "startTime = {start} is not finite"
+        )));
+    }
+    if let Some(s) = stop {
+        if !(s.is_finite() && s >= start) {
+            return Err(FmiError::error(format!(
+                "stopTime = {s} must be finite and >= startTime = {start}"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The part of an instance that an FMU state saves.
@@ -174,36 +234,50 @@ impl Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<fmi2Status, FmiError> {
-        if !start.is_finite() {
-            return Err(FmiError::error(format!(
-                "startTime = {start} is not finite"
-            )));
-        }
-        if let Some(s) = stop {
-            if !(s.is_finite() && s >= start) {
-                return Err(FmiError::error(format!(
-                    "stopTime = {s} must be finite and >= startTime = {start}"
-                )));
-            }
-        }
+        check_times(start, stop)?;
+        let mut warning = None;
+        let mut tolerance = self.core.config.tolerance;
         if let Some(t) = tol {
             if !(t.is_finite() && t > 0.0 && t < 1.0) {
                 return Err(FmiError::error(format!(
                     "tolerance = {t} must be in (0, 1)"
                 )));
             }
-            self.core.config.tolerance = t;
+            // the master's tolerance becomes the `tolerance` parameter (which reads back
+            // the tolerance in use), clamped into that parameter's declared range
+            let (lo, hi) = self
+                .tables
+                .lookup(ARM26_VR_TOLERANCE, Type::Real)
+                .map_or((t, t), |v| (v.min.unwrap_or(t), v.max.unwrap_or(t)));
+            tolerance = t.clamp(lo, hi);
+            if tolerance != t {
+                warning = Some(format!(
+                    "fmi2SetupExperiment: tolerance = {t:e} is outside [{lo:e}, {hi:e}], the range of the `tolerance` parameter: the integrator uses {tolerance:e} (read back as `tolerance`)"
+                ));
+            }
         }
+        self.core.config.tolerance = tolerance;
         self.core.start_time = start;
         self.core.stop_time = stop;
         self.core.sim = None;
         self.cache = None;
-        Ok(FMI2_OK)
+        match warning {
+            Some(w) => {
+                self.logger.log(FMI2_WARNING, Category::Warning, &w);
+                Ok(FMI2_WARNING)
+            }
+            None => Ok(FMI2_OK),
+        }
     }
 
     /// fmi2ExitInitializationMode: the initial state from parameters and inputs.
     pub fn exit_initialization(&mut self) -> Result<fmi2Status, FmiError> {
-        self.core.ensure_sim()?;
+        let sim = self.core.ensure_sim()?;
+        let ev = sim.evaluate();
+        check_physical(sim, &ev, &self.tables).map_err(|e| {
+            FmiError::error(format!("the initial state at t = {} s: {e}", sim.time()))
+        })?;
+        self.cache = Some(ev);
         self.core.state = State::StepComplete;
         Ok(FMI2_OK)
     }
@@ -239,34 +313,64 @@ impl Instance {
 }
 
 impl Core {
+    /// The value checks of the setters, shared with fmi2DeSerializeFMUstate: writes a
+    /// parameter or input value into `cfg` / `inputs` after checking it is finite and in
+    /// its declared range (a Boolean: any value, non-zero is true). A stimulation outside
+    /// [0, 1] is clamped when `clamp` (fmi2SetReal, paper eq. 1) and refused otherwise (a
+    /// serialized state only ever holds clamped ones); NaN is always refused. Returns
+    /// whether it clamped. The checks that involve several values (the model's parameter
+    /// checks, positive total inertia) are the caller's.
+    pub(crate) fn write_setting(
+        var: &Variable,
+        value: f64,
+        cfg: &mut Config,
+        inputs: &mut Inputs,
+        clamp: bool,
+    ) -> Result<bool, FmiError> {
+        let refused = |e: String| FmiError::error(format!("{e}; not taken"));
+        match var.access {
+            Access::Flag(f) => *f(cfg) = value != 0.0,
+            Access::Input(InputSlot::Stimulation(i)) if clamp && !value.is_nan() => {
+                let c = value.clamp(0.0, 1.0);
+                inputs.stimulation[i] = c;
+                return Ok(c != value);
+            }
+            Access::Config(_) | Access::Mtu(..) | Access::Activation(..) | Access::Input(_) => {
+                var.check_range(value).map_err(refused)?;
+                match var.access {
+                    Access::Config(f) => *f(cfg) = value,
+                    Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu) = value,
+                    Access::Activation(i, f) => *f(&mut cfg.params.muscles[i].activation) = value,
+                    Access::Input(slot) => match slot {
+                        InputSlot::Stimulation(i) => inputs.stimulation[i] = value,
+                        InputSlot::ExternalTorque(j) => inputs.external_torque[j] = value,
+                        InputSlot::ExtraDamping(j) => inputs.extra_damping[j] = value,
+                        InputSlot::ExtraInertia(j) => inputs.extra_inertia[j] = value,
+                    },
+                    _ => {}
+                }
+            }
+            _ => {
+                return Err(FmiError::error(format!(
+                    "{} is not a parameter or input",
+                    var.name
+                )))
+            }
+        }
+        Ok(false)
+    }
+
     /// Takes a parameter value (the caller drops the cached evaluation).
     fn set_parameter(&mut self, var: &Variable, value: f64) -> Result<fmi2Status, FmiError> {
-        if !value.is_finite() {
-            return Err(FmiError::error(format!(
-                "{} = {value} is not finite; not taken",
-                var.name
-            )));
+        if !matches!(
+            var.access,
+            Access::Config(_) | Access::Mtu(..) | Access::Activation(..) | Access::Flag(_)
+        ) {
+            return Err(FmiError::error(format!("{} is not a parameter", var.name)));
         }
         let mut cfg = self.config.clone();
-        match var.access {
-            Access::Config(f) => *f(&mut cfg) = value,
-            Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu) = value,
-            Access::Activation(i, f) => *f(&mut cfg.params.muscles[i].activation) = value,
-            Access::Flag(f) => *f(&mut cfg) = value != 0.0,
-            _ => return Err(FmiError::error(format!("{} is not a parameter", var.name))),
-        }
-        if let (Some(lo), true) = (var.min, value < var.min.unwrap_or(f64::NEG_INFINITY)) {
-            return Err(FmiError::error(format!(
-                "{} = {value} is below its minimum {lo}; not taken",
-                var.name
-            )));
-        }
-        if let (Some(hi), true) = (var.max, value > var.max.unwrap_or(f64::INFINITY)) {
-            return Err(FmiError::error(format!(
-                "{} = {value} is above its maximum {hi}; not taken",
-                var.name
-            )));
-        }
+        let mut inputs = self.inputs;
+        Self::write_setting(var, value, &mut cfg, &mut inputs, true)?;
         if let Err(e) = Arm26::new(cfg.params) {
             return Err(FmiError::error(format!(
                 "{} = {value} refused: {e}",
@@ -286,36 +390,25 @@ impl Core {
         value: f64,
         logger: &Logger,
     ) -> Result<fmi2Status, FmiError> {
-        let Access::Input(slot) = var.access else {
+        let Access::Input(_) = var.access else {
             return Err(FmiError::error(format!("{} is not an input", var.name)));
         };
-        if value.is_nan() || (!value.is_finite() && !matches!(slot, InputSlot::Stimulation(_))) {
-            return Err(FmiError::error(format!(
-                "{} = {value} is not finite; not taken",
-                var.name
-            )));
-        }
         let mut inputs = self.inputs;
+        let mut cfg = self.config.clone();
         let mut status = FMI2_OK;
-        match slot {
-            InputSlot::Stimulation(i) => {
-                let c = value.clamp(0.0, 1.0);
-                if c != value {
-                    logger.log(
-                        FMI2_WARNING,
-                        Category::Warning,
-                        &format!(
-                            "{} = {value} is outside [0, 1]: clamped to {c} (paper eq. 1)",
-                            var.name
-                        ),
-                    );
-                    status = FMI2_WARNING;
-                }
-                inputs.stimulation[i] = c;
-            }
-            InputSlot::ExternalTorque(j) => inputs.external_torque[j] = value,
-            InputSlot::ExtraDamping(j) => inputs.extra_damping[j] = value,
-            InputSlot::ExtraInertia(j) => inputs.extra_inertia[j] = value,
+        if Self::write_setting(var, value, &mut cfg, &mut inputs, true)? {
+            let Access::Input(InputSlot::Stimulation(i)) = var.access else {
+                return Err(FmiError::error(format!("{} was clamped", var.name)));
+            };
+            logger.log(
+                FMI2_WARNING,
+                Category::Warning,
+                &format!(
+                    "{} = {value} is outside [0, 1]: clamped to {} (paper eq. 1)",
+                    var.name, inputs.stimulation[i]
+                ),
+            );
+            status = FMI2_WARNING;
         }
         if let Some(sim) = self
             .sim
@@ -360,11 +453,20 @@ impl Instance {
                     let ev = self.core.ensure_sim()?.evaluate();
                     self.cache = Some(ev);
                 }
-                match &self.cache {
+                let v = match &self.cache {
                     Some(ev) => variables::read_output(var, ev)
-                        .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name))),
-                    None => Err(FmiError::error("no evaluation")),
+                        .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name)))?,
+                    None => return Err(FmiError::error("no evaluation")),
+                };
+                // never a non-finite output with fmi2OK (the steps check, this is the net)
+                if !v.is_finite() {
+                    return Err(FmiError::error(format!(
+                        "{} = {v} at t = {} s is not finite: the state or the inputs are outside the model's range",
+                        var.name,
+                        self.core.time()
+                    )));
                 }
+                Ok(v)
             }
         }
     }
@@ -395,12 +497,31 @@ impl Instance {
         }
         let sim = self.core.ensure_sim()?;
         self.cache = None;
-        match sim.step_to(end) {
-            Ok(()) => Ok(FMI2_OK),
+        let before = sim.save();
+        let cause = match sim.step_to(end) {
+            Ok(()) => {
+                let ev = sim.evaluate();
+                match check_physical(sim, &ev, &self.tables) {
+                    Ok(()) => {
+                        self.cache = Some(ev);
+                        return Ok(FMI2_OK);
+                    }
+                    Err(what) => {
+                        let at = sim.time();
+                        let kept = sim.restore(&before).map_err(|e| {
+                            FmiError::error(format!("the state before the step: {e}"))
+                        });
+                        self.core.state = State::StepFailed;
+                        kept?;
+                        format!("at t = {at} s {what}")
+                    }
+                }
+            }
             Err(e) => {
                 self.core.state = State::StepFailed;
-                Err(FmiError::error(format!("step from t = {now} s by {h} s failed: {e}; the state at t = {now} s is kept (fmi2GetFMUstate)")))
+                e.to_string()
             }
-        }
+        };
+        Err(FmiError::error(format!("step from t = {now} s by {h} s failed: {cause}; the state at t = {now} s is kept (fmi2GetFMUstate)")))
     }
 }

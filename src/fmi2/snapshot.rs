@@ -4,11 +4,15 @@
 //! payload, FNV-1a 64 checksum of the payload (u64). The payload holds values only: the
 //! FMI state, start/stop time, every parameter and input in variable-table order, and the
 //! simulation's time, state vector, step proposal and counters. A buffer with a wrong
-//! magic, version, length or checksum, or with values the setters refuse, is rejected.
+//! magic, version, length or checksum is rejected, and so is one whose values the setters
+//! would refuse (the same checks: `Core::write_setting`, `check_times`, the model's
+//! parameter and inertia checks) or whose simulation fails the checks of every
+//! fmi2DoStep (`check_physical`: finite state and outputs, bounded joint speeds and
+//! angles; the time between the start and the stop time).
 
-use super::instance::{Core, FmiError};
+use super::instance::{check_physical, check_times, Core, FmiError};
 use super::state_machine::State;
-use super::variables::{self, Access, Causality, Tables};
+use super::variables::{self, Causality, Tables};
 use crate::model::{state, Arm26};
 use crate::simulation::SavedState;
 use crate::solver::Stats;
@@ -171,27 +175,21 @@ pub fn deserialize(bytes: &[u8], tables: &Tables) -> Result<Core, FmiError> {
     let has_stop = r.u8()? != 0;
     let stop = r.f64()?;
     core.stop_time = has_stop.then_some(stop);
+    check_times(core.start_time, core.stop_time).map_err(|e| bad(&e.message))?;
+    // every parameter and input through the setters' checks (finite, in its declared
+    // range; a stimulation outside [0, 1] refused, not clamped), then the model's
     for var in settings(tables) {
         let v = r.f64()?;
         if !v.is_finite() {
             return Err(bad(&format!("{} = {v}", var.name)));
         }
-        let cfg = &mut core.config;
-        match var.access {
-            Access::Config(f) => *f(cfg) = v,
-            Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu) = v,
-            Access::Activation(i, f) => *f(&mut cfg.params.muscles[i].activation) = v,
-            Access::Flag(f) => *f(cfg) = v != 0.0,
-            Access::Input(slot) => match slot {
-                variables::InputSlot::Stimulation(i) => core.inputs.stimulation[i] = v,
-                variables::InputSlot::ExternalTorque(j) => core.inputs.external_torque[j] = v,
-                variables::InputSlot::ExtraDamping(j) => core.inputs.extra_damping[j] = v,
-                variables::InputSlot::ExtraInertia(j) => core.inputs.extra_inertia[j] = v,
-            },
-            _ => {}
-        }
+        Core::write_setting(var, v, &mut core.config, &mut core.inputs, false)
+            .map_err(|e| bad(&e.message))?;
     }
-    Arm26::new(core.config.params).map_err(|e| bad(&e.to_string()))?;
+    let model = Arm26::new(core.config.params).map_err(|e| bad(&e.to_string()))?;
+    if !model.inputs_admissible(&core.inputs) {
+        return Err(bad("the extra inertias make a total inertia non-positive"));
+    }
     if r.u8()? == 1 {
         let t = r.f64()?;
         let mut x = [0.0; state::N];
@@ -216,9 +214,22 @@ pub fn deserialize(bytes: &[u8], tables: &Tables) -> Result<Core, FmiError> {
         // build the simulation from the restored configuration, then put the state back
         let mut probe = core.clone();
         probe.sim = None;
-        let sim = probe.build_sim()?;
-        let mut sim = sim;
+        let mut sim = probe.build_sim().map_err(|e| bad(&e.message))?;
         sim.restore(&saved).map_err(|e| bad(&e.to_string()))?;
+        // the time lies where a run can have taken it, and the state passes the checks
+        // of every fmi2DoStep (finite outputs, bounded speeds and angles)
+        if t < core.start_time
+            || core
+                .stop_time
+                .is_some_and(|s| t > s + 1e-9 * s.abs().max(1.0))
+        {
+            return Err(bad(&format!(
+                "the simulation time {t} s lies before the start time {} s or after the stop time {:?} s",
+                core.start_time, core.stop_time
+            )));
+        }
+        let ev = sim.evaluate();
+        check_physical(&sim, &ev, tables).map_err(|e| bad(&format!("at t = {t} s {e}")))?;
         core.sim = Some(sim);
     }
     if r.at != payload.len() {

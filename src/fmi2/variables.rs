@@ -156,6 +156,27 @@ impl Variable {
         self.unit = Some(u);
         self
     }
+    /// Checks `value` against the declared range: finite and within [min, max]. The error
+    /// text names the variable, the value and the range. fmi2SetReal (parameters and the
+    /// joint inputs) and fmi2DeSerializeFMUstate both use it.
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        let below = self.min.is_some_and(|lo| value < lo);
+        let above = self.max.is_some_and(|hi| value > hi);
+        if value.is_finite() && !below && !above {
+            return Ok(());
+        }
+        if !value.is_finite() {
+            return Err(format!("{} = {value} is not finite", self.name));
+        }
+        let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_owned(), |b| format!("{b:e}"));
+        Err(format!(
+            "{} = {value:e} is outside its declared range [{}, {}]{}",
+            self.name,
+            bound(self.min, "-inf"),
+            bound(self.max, "inf"),
+            self.unit.map(|u| format!(" {u}")).unwrap_or_default()
+        ))
+    }
     fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
         self.min = min;
         self.max = max;
@@ -195,6 +216,62 @@ type ActField = (
     Option<&'static str>,
     fn(&mut ActivationParams) -> &mut f64,
 );
+
+/// 2π [rad]: the range of the angle parameters is ±one turn.
+const TAU: f64 = std::f64::consts::TAU;
+
+/// Declared ranges (min, max) of the joint inputs, in the order external torque [N m],
+/// extra damping [N m s/rad], extra inertia [kg m²]; the joint damping and added-inertia
+/// parameters share the last two. Generous against the physics (a human elbow makes about
+/// ±100 N m; the paper's damping and inertia perturbations are ±0.3 N m s/rad and
+/// +0.039/−0.032 kg m²), so any experiment fits; values outside are refused by
+/// fmi2SetReal. A total inertia must in addition stay positive (checked separately).
+pub const INPUT_RANGES: [(f64, f64); 3] = [(-1e3, 1e3), (-100.0, 100.0), (-10.0, 10.0)];
+
+/// Upper bound of `gravity_acceleration` [m/s²] (10 g).
+const MAX_GRAVITY: f64 = 100.0;
+
+/// Bound of the initial joint velocities [rad/s] (a tenth of the runaway bound
+/// [`crate::fmi2::instance::MAX_JOINT_SPEED`]).
+const MAX_INITIAL_SPEED: f64 = 100.0;
+
+/// Declared ranges (min, max) of the MTU parameters, in [`MTU_FIELDS`] order: a factor of
+/// ten to a hundred (and more for forces) around the published values, inside the range
+/// where the equations are defined (some limits are exclusive in the model: F_e > 1,
+/// R_SE < 1, L_PEE0 < 1 + delta_W_des, which `Arm26::new` checks on top).
+pub const MTU_RANGES: [(f64, f64); 19] = [
+    (1.0, 1e5),    // F_max [N]
+    (1e-3, 1.0),   // l_CE_opt [m]
+    (1e-2, 10.0),  // delta_W_des
+    (1e-2, 10.0),  // delta_W_asc
+    (0.1, 10.0),   // nu_CE_des
+    (0.1, 10.0),   // nu_CE_asc
+    (1e-3, 10.0),  // A_rel0
+    (1e-3, 100.0), // B_rel0 [1/s]
+    (0.1, 100.0),  // S_e
+    (1.0, 10.0),   // F_e
+    (0.1, 10.0),   // L_PEE0
+    (0.1, 10.0),   // nu_PEE
+    (0.0, 100.0),  // F_PEE_rel
+    (1e-3, 1.0),   // l_SEE0 [m]
+    (1e-4, 1.0),   // delta_U_SEE_nll
+    (1e-4, 1.0),   // delta_U_SEE_l
+    (1e-2, 1e5),   // delta_F_SEE0 [N]
+    (0.0, 10.0),   // D_SE
+    (0.0, 1.0),    // R_SE
+];
+
+/// Declared ranges (min, max) of the activation parameters, in [`ACTIVATION_FIELDS`]
+/// order (Hatze: m 3.67–11.25 1/s; Kistemaker 2006: c 1.37e-4 mol/l, eta 5.27e4 l/mol,
+/// k 2.9, q0 0.005, nu 3); k > 1 and q0 < 1 are checked by `Arm26::new` on top.
+pub const ACTIVATION_RANGES: [(f64, f64); 6] = [
+    (0.1, 100.0), // hatze_m [1/s]
+    (1e-7, 1e-2), // hatze_c [mol/l]
+    (1e2, 1e7),   // hatze_eta [l/mol]
+    (1.0, 10.0),  // hatze_k
+    (1e-4, 0.5),  // q0
+    (0.1, 10.0),  // hatze_nu
+];
 
 /// MTU parameter fields, in value-reference order.
 pub const MTU_FIELDS: [MtuField; 19] = [
@@ -483,18 +560,21 @@ fn build() -> Vec<Variable> {
             "external_torque",
             "external torque on the joint (perturbation, exoskeleton), flexion positive",
             "N.m",
+            INPUT_RANGES[0],
         ),
         (
             ARM26_VR_EXTRA_DAMPING,
             "extra_damping",
             "extra viscous damping on the joint, torque -b*velocity",
             "N.m.s/rad",
+            INPUT_RANGES[1],
         ),
         (
             ARM26_VR_EXTRA_INERTIA,
             "extra_inertia",
             "extra rotational inertia carried by the distal segment (total must stay positive)",
             "kg.m2",
+            INPUT_RANGES[2],
         ),
     ];
     // inputs
@@ -511,7 +591,7 @@ fn build() -> Vec<Variable> {
         x.start = Some(crate::reference::PHASES[0][i]);
         v.push(x);
     }
-    for (base, field, desc, unit) in joint_inputs {
+    for (base, field, desc, unit, (lo, hi)) in joint_inputs {
         for (j, joint) in JOINT_NAMES.iter().enumerate() {
             let slot = match field {
                 "external_torque" => InputSlot::ExternalTorque(j),
@@ -525,7 +605,8 @@ fn build() -> Vec<Variable> {
                 Input,
                 Access::Input(slot),
             )
-            .unit(unit);
+            .unit(unit)
+            .range(Some(lo), Some(hi));
             x.start = Some(0.0);
             v.push(x);
         }
@@ -644,8 +725,8 @@ fn build() -> Vec<Variable> {
             "shoulder.locked_angle".into(),
             "shoulder anteversion angle when locked (paper: 30 deg)".into(),
             Some("rad"),
-            None,
-            None,
+            Some(-TAU),
+            Some(TAU),
             |c| &mut c.params.options.shoulder_angle,
         ),
         (
@@ -663,7 +744,7 @@ fn build() -> Vec<Variable> {
             "gravitational acceleration".into(),
             Some("m/s2"),
             Some(0.0),
-            None,
+            Some(MAX_GRAVITY),
             |c| &mut c.params.skeleton.gravity,
         ),
         (
@@ -671,8 +752,8 @@ fn build() -> Vec<Variable> {
             "shoulder.initial_angle".into(),
             "initial shoulder angle (ignored when locked)".into(),
             Some("rad"),
-            None,
-            None,
+            Some(-TAU),
+            Some(TAU),
             |c| &mut c.initial_angles[0],
         ),
         (
@@ -680,8 +761,8 @@ fn build() -> Vec<Variable> {
             "elbow.initial_angle".into(),
             "initial elbow flexion angle".into(),
             Some("rad"),
-            None,
-            None,
+            Some(-TAU),
+            Some(TAU),
             |c| &mut c.initial_angles[1],
         ),
         (
@@ -689,8 +770,8 @@ fn build() -> Vec<Variable> {
             "shoulder.initial_velocity".into(),
             "initial shoulder velocity (ignored when locked)".into(),
             Some("rad/s"),
-            None,
-            None,
+            Some(-MAX_INITIAL_SPEED),
+            Some(MAX_INITIAL_SPEED),
             |c| &mut c.initial_velocities[0],
         ),
         (
@@ -698,8 +779,8 @@ fn build() -> Vec<Variable> {
             "elbow.initial_velocity".into(),
             "initial elbow velocity".into(),
             Some("rad/s"),
-            None,
-            None,
+            Some(-MAX_INITIAL_SPEED),
+            Some(MAX_INITIAL_SPEED),
             |c| &mut c.initial_velocities[1],
         ),
         (
@@ -707,8 +788,8 @@ fn build() -> Vec<Variable> {
             "shoulder.damping".into(),
             "passive viscous shoulder damping".into(),
             Some("N.m.s/rad"),
-            None,
-            None,
+            Some(INPUT_RANGES[1].0),
+            Some(INPUT_RANGES[1].1),
             |c| &mut c.params.skeleton.joint_damping[0],
         ),
         (
@@ -716,8 +797,8 @@ fn build() -> Vec<Variable> {
             "elbow.damping".into(),
             "passive viscous elbow damping (e.g. the exoskeleton's)".into(),
             Some("N.m.s/rad"),
-            None,
-            None,
+            Some(INPUT_RANGES[1].0),
+            Some(INPUT_RANGES[1].1),
             |c| &mut c.params.skeleton.joint_damping[1],
         ),
         (
@@ -725,8 +806,8 @@ fn build() -> Vec<Variable> {
             "upper_arm.added_inertia".into(),
             "rotational inertia added to the upper arm (exoskeleton)".into(),
             Some("kg.m2"),
-            None,
-            None,
+            Some(INPUT_RANGES[2].0),
+            Some(INPUT_RANGES[2].1),
             |c| &mut c.params.skeleton.added_inertia[0],
         ),
         (
@@ -734,8 +815,8 @@ fn build() -> Vec<Variable> {
             "forearm.added_inertia".into(),
             "rotational inertia added to the forearm (exoskeleton, Bhanpuri 2014)".into(),
             Some("kg.m2"),
-            None,
-            None,
+            Some(INPUT_RANGES[2].0),
+            Some(INPUT_RANGES[2].1),
             |c| &mut c.params.skeleton.added_inertia[1],
         ),
     ];
@@ -763,23 +844,34 @@ fn build() -> Vec<Variable> {
     ];
     for (base, seg, fs) in segs {
         let fields = [
-            ("mass", "mass", "kg"),
-            ("com", "distance of the CoM from the proximal joint", "m"),
+            ("mass", "mass", "kg", (0.0, 100.0)),
+            (
+                "com",
+                "distance of the CoM from the proximal joint",
+                "m",
+                (0.0, 2.0),
+            ),
             (
                 "length",
                 "joint-to-joint length (forearm: to the wrist)",
                 "m",
+                (0.0, 2.0),
             ),
-            ("inertia", "moment of inertia about the CoM", "kg.m2"),
+            (
+                "inertia",
+                "moment of inertia about the CoM",
+                "kg.m2",
+                (1e-6, 10.0),
+            ),
         ];
-        for (k, (field, desc, unit)) in fields.iter().enumerate() {
+        for (k, (field, desc, unit, (lo, hi))) in fields.iter().enumerate() {
             cfg.push((
                 base + k as u32,
                 format!("{seg}.{field}"),
                 format!("{seg} {desc}"),
                 Some(unit),
-                Some(0.0),
-                None,
+                Some(*lo),
+                Some(*hi),
                 fs[k],
             ));
         }
@@ -804,7 +896,8 @@ fn build() -> Vec<Variable> {
             );
             x.unit = *unit;
             x.start = Some(*f(&mut p));
-            v.push(x);
+            let (lo, hi) = MTU_RANGES[k];
+            v.push(x.range(Some(lo), Some(hi)));
         }
         for (k, (field, desc, unit, f)) in ACTIVATION_FIELDS.iter().enumerate() {
             let mut p = defaults.params.muscles[i].activation;
@@ -818,7 +911,8 @@ fn build() -> Vec<Variable> {
             );
             x.unit = *unit;
             x.start = Some(*f(&mut p));
-            v.push(x);
+            let (lo, hi) = ACTIVATION_RANGES[k];
+            v.push(x.range(Some(lo), Some(hi)));
         }
     }
     v
@@ -976,6 +1070,24 @@ mod tests {
                 // probe keeps the allocation, so its address cannot have been reused
                 let live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
                 assert!(!live.ptr_eq(&probe), "the registry still refers to them");
+            }
+        }
+    }
+
+    #[test]
+    fn real_parameters_and_inputs_have_a_range_holding_their_start() {
+        for v in table() {
+            if matches!(v.causality, Causality::Parameter | Causality::Input) && v.ty == Type::Real
+            {
+                let (Some(lo), Some(hi), Some(s)) = (v.min, v.max, v.start) else {
+                    panic!("{} has no min, max or start", v.name);
+                };
+                assert!(lo < hi && (lo..=hi).contains(&s), "{}", v.name);
+                assert!(v.check_range(s).is_ok());
+                let e = v.check_range(hi * 2.0 + 1.0).unwrap_err();
+                assert!(e.contains(&v.name) && e.contains("declared range"), "{e}");
+                let e = v.check_range(f64::NAN).unwrap_err();
+                assert!(e.contains("not finite"), "{e}");
             }
         }
     }

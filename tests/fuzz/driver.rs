@@ -46,7 +46,7 @@ pub struct Config {
     /// Let some instances be created with the panic test hook (ARM26_FMU_TEST_PANIC):
     /// only when no other thread can call fmi2Instantiate meanwhile.
     pub panic_hook: bool,
-    /// Known deviations fail like violations.
+    /// Known deviations (but the deliberate ones) fail like violations.
     pub strict: bool,
     /// Print every call to stderr.
     pub trace: bool,
@@ -262,8 +262,9 @@ impl Stats {
         for d in Deviation::ALL {
             let _ = writeln!(
                 s,
-                "known deviation seen {:>7}x: {}",
+                "known deviation seen {:>7}x{}: {}",
                 self.deviations.get(&d).copied().unwrap_or(0),
+                if d.deliberate() { " (deliberate)" } else { "" },
                 d.describe()
             );
         }
@@ -293,8 +294,6 @@ struct Shadow {
     values: Vec<Option<f64>>,
     /// Restored from a mutated (re-checksummed) serialization: anything may be refused.
     crafted: bool,
-    /// The tolerance of the last successful fmi2SetupExperiment with toleranceDefined.
-    setup_tol: Option<f64>,
     /// A step with valid arguments from here failed (a stiff or runaway configuration,
     /// which costs seconds per try): the harness steps it rarely and briefly, for
     /// throughput only.
@@ -314,7 +313,6 @@ impl Shadow {
                 .map(|v| if v.is_setting() { v.start } else { None })
                 .collect(),
             crafted: false,
-            setup_tol: None,
             hard: false,
         }
     }
@@ -328,8 +326,6 @@ struct Slot {
     sh: Shadow,
     fatal: bool,
     hook: bool,
-    /// Whether logStatusWarning is on (None: unknown).
-    warn_log: Option<bool>,
 }
 
 /// An FMU state the harness holds.
@@ -502,6 +498,11 @@ pub struct Fuzzer<'a> {
 }
 
 /// Marker for calls without a status (void, string and pointer results).
+/// The documented bounds of every successful step (README "Extreme inputs",
+/// `src/fmi2/instance.rs`), written out here so the oracle does not read the crate's.
+const MAX_JOINT_SPEED: f64 = 1e3;
+const MAX_JOINT_ANGLE: f64 = 1e6;
+
 const NONE: i32 = i32::MIN;
 const POOL_MAX: usize = 12;
 const BLOBS_MAX: usize = 16;
@@ -644,7 +645,7 @@ impl<'a> Fuzzer<'a> {
 
     fn deviation(&mut self, pre: &Pre, d: Deviation) {
         *self.stats.deviations.entry(d).or_default() += 1;
-        if self.cfg.strict {
+        if self.cfg.strict && !d.deliberate() {
             self.violate(
                 pre,
                 Basis::Standard,
@@ -782,21 +783,17 @@ impl<'a> Fuzzer<'a> {
                 )
             });
         }
+        // whatever fmi2SetDebugLogging switched off: the categories filter debug messages
+        // only (FMI 2.0 §2.1.5), a non-OK status always comes with its message (§2.1.3)
         if pre.logs && status >= WARNING && (0..=4).contains(&status) && !logged(status) {
-            if status == WARNING && self.slots[k].warn_log != Some(true) {
-                if self.slots[k].warn_log == Some(false) {
-                    self.deviation(pre, Deviation::WarningNotLogged);
-                }
-            } else {
-                self.violate(
-                    pre,
-                    Basis::Standard,
-                    format!(
-                        "returned {} without a log message of that status (FMI 2.0 §2.1.3)",
-                        status_name(status)
-                    ),
-                );
-            }
+            self.violate(
+                pre,
+                Basis::Standard,
+                format!(
+                    "returned {} without a log message of that status (FMI 2.0 §2.1.3)",
+                    status_name(status)
+                ),
+            );
         }
         let worst = msgs.iter().map(|m| m.status).max().unwrap_or(OK);
         self.check(pre, worst <= status.max(OK), Basis::Invariant, || {
@@ -1158,7 +1155,6 @@ impl<'a> Fuzzer<'a> {
             sh: Shadow::initial(self.m),
             fatal: false,
             hook,
-            warn_log: Some(true),
         });
     }
 
@@ -1256,14 +1252,6 @@ impl<'a> Fuzzer<'a> {
                 "switching declared categories must succeed".into()
             });
         }
-        let touches_warn = n == 0
-            || names.iter().any(|c| {
-                c.as_ref()
-                    .is_some_and(|c| c.as_bytes() == b"logStatusWarning")
-            });
-        if touches_warn {
-            self.slots[k].warn_log = if status == OK { Some(on != 0) } else { None };
-        }
     }
 
     fn setup_experiment(&mut self, k: usize) {
@@ -1290,7 +1278,7 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: scalars only
         let status =
             unsafe { (self.api.setup_experiment)(comp, tol_def, tol, start, stop_def, stop) };
-        self.post(
+        let msgs = self.post(
             &pre,
             status,
             false,
@@ -1302,17 +1290,43 @@ impl<'a> Fuzzer<'a> {
         let valid = start.is_finite()
             && (stop_def == 0 || (stop.is_finite() && stop >= start))
             && (tol_def == 0 || (tol.is_finite() && tol > 0.0 && tol < 1.0));
+        // the contract (src/fmi2/instance.rs): the tolerance becomes the `tolerance`
+        // parameter, clamped into its declared range with fmi2Warning and a log line
+        // naming both values
+        let m: &Model = self.m;
+        let tol_var = m.vars.iter().position(|v| v.name == "tolerance");
+        let (lo, hi) = tol_var.map_or((0.0, 1.0), |i| {
+            (m.vars[i].min.unwrap_or(0.0), m.vars[i].max.unwrap_or(1.0))
+        });
+        let effective = (tol_def != 0).then(|| tol.clamp(lo, hi));
+        let clamped = effective.is_some_and(|e| e != tol);
         if valid {
-            self.check(&pre, status == OK, Basis::Standard, || {
-                "valid arguments refused".into()
+            let want = if clamped { WARNING } else { OK };
+            self.check(&pre, status == want, Basis::Contract, || {
+                format!(
+                    "valid arguments: expected {} (a tolerance outside [{lo:e}, {hi:e}] is clamped with a warning)",
+                    status_name(want)
+                )
             });
+            if clamped && status == WARNING {
+                let named = msgs.iter().any(|m| {
+                    m.status == WARNING
+                        && m.text.contains(&format!("{tol:e}"))
+                        && effective.is_some_and(|e| m.text.contains(&format!("{e:e}")))
+                });
+                self.check(&pre, named, Basis::Contract, || {
+                    format!(
+                        "the clamping warning does not name {tol:e} and {effective:?}: {msgs:?}"
+                    )
+                });
+            }
         }
         if status == OK || status == WARNING {
             let sh = &mut self.slots[k].sh;
             sh.time = Some(start);
             sh.stop = Some((stop_def != 0).then_some(stop));
-            if tol_def != 0 {
-                sh.setup_tol = Some(tol);
+            if let (Some(i), Some(e)) = (tol_var, effective) {
+                sh.values[i] = Some(e);
             }
         }
     }
@@ -1352,7 +1366,6 @@ impl<'a> Fuzzer<'a> {
             Func::Terminate => sh.state = St::Terminated,
             _ => {
                 *sh = Shadow::initial(self.m);
-                self.slots[k].warn_log = Some(true);
             }
         }
     }
@@ -1507,13 +1520,10 @@ impl<'a> Fuzzer<'a> {
             let var: &Var = &m.vars[i];
             let name = var.name.clone();
             let causality = var.causality;
-            if !v.is_finite() && self.slots[k].sh.crafted {
-                self.deviation(pre, Deviation::CraftedStateNotValidated);
-            } else if !v.is_finite() && self.extreme_settings(k) {
-                self.deviation(pre, Deviation::ExtremeValuesNotFinite);
-            } else if !v.is_finite() && self.runaway(k) {
-                self.deviation(pre, Deviation::RunawayNotStopped);
-            } else if !v.is_finite() {
+            // never a non-finite value with fmi2OK: not after a runaway (stopped by the
+            // bounds of every step), not with extreme settings (refused by their declared
+            // ranges), not from a crafted FMU state (validated like the setters)
+            if !v.is_finite() {
                 let changed = self.changed_settings(k);
                 let probe = self.peek(k);
                 self.violate(
@@ -1535,25 +1545,14 @@ impl<'a> Fuzzer<'a> {
                     None => self.slots[k].sh.time = Some(v),
                 },
                 Causality::Parameter | Causality::Input => {
+                    // also after fmi2SetupExperiment's tolerance (clamped into the range of
+                    // `tolerance`) and in a deserialized state (checked like the setters)
                     let (lo, hi) = (var.min, var.max);
-                    let setup_tol = self.slots[k].sh.setup_tol;
-                    // fmi2SetupExperiment's tolerance lands in the `tolerance` parameter
-                    let aliased = name == "tolerance" && setup_tol.is_some_and(|t| same(t, v));
                     let in_range = !(lo.is_some_and(|lo| v < lo) || hi.is_some_and(|hi| v > hi));
-                    if !in_range && aliased {
-                        self.deviation(pre, Deviation::ToleranceParameterAliased);
-                    } else if !in_range && self.slots[k].sh.crafted {
-                        self.deviation(pre, Deviation::CraftedStateNotValidated);
-                    } else {
-                        self.check(pre, in_range, Basis::Standard, || {
-                            format!("{name} = {v:e} is outside its declared range [{lo:?}, {hi:?}] (FMI 2.0 §2.2.7)")
-                        });
-                    }
+                    self.check(pre, in_range, Basis::Standard, || {
+                        format!("{name} = {v:e} is outside its declared range [{lo:?}, {hi:?}] (FMI 2.0 §2.2.7)")
+                    });
                     match self.slots[k].sh.values[i] {
-                        Some(want) if !same(want, v) && aliased => {
-                            self.deviation(pre, Deviation::ToleranceParameterAliased);
-                            self.slots[k].sh.values[i] = Some(v);
-                        }
                         Some(want) => self.check(pre, same(want, v), Basis::Contract, || {
                             format!("{name} = {v:e}, but {want:e} was set (or is its start value)")
                         }),
@@ -1583,19 +1582,25 @@ impl<'a> Fuzzer<'a> {
         out
     }
 
-    /// Whether the joint angles or velocities of instance `k` are far beyond anything
-    /// physical (|θ| > 1e3 rad or |θ̇| > 1e4 rad/s, or not finite): a run that ran away.
-    fn runaway(&self, k: usize) -> bool {
+    /// The bounds every successful fmi2DoStep keeps (`src/fmi2/instance.rs`:
+    /// MAX_JOINT_SPEED, MAX_JOINT_ANGLE): what is beyond them in instance `k`, if anything.
+    fn beyond_bounds(&self, k: usize) -> Option<String> {
         let p = self.peek(k);
         // the probe: time, 2 angles, 2 velocities, activations
-        p.iter()
-            .skip(1)
-            .take(2)
-            .any(|a| a.is_nan() || a.abs() > 1e3)
-            || p.iter()
-                .skip(3)
-                .take(2)
-                .any(|w| w.is_nan() || w.abs() > 1e4)
+        let angles = p.iter().skip(1).take(2);
+        let speeds = p.iter().skip(3).take(2);
+        if let Some(a) = angles
+            .clone()
+            .find(|a| a.is_nan() || a.abs() > MAX_JOINT_ANGLE)
+        {
+            return Some(format!(
+                "a joint angle is {a:e} rad (bound ±{MAX_JOINT_ANGLE:e})"
+            ));
+        }
+        speeds
+            .clone()
+            .find(|w| w.is_nan() || w.abs() > MAX_JOINT_SPEED)
+            .map(|w| format!("a joint speed is {w:e} rad/s (bound ±{MAX_JOINT_SPEED:e})"))
     }
 
     /// The parameters and inputs of instance `k` that differ from their start values.
@@ -1608,20 +1613,6 @@ impl<'a> Fuzzer<'a> {
             }
         }
         out.join(", ")
-    }
-
-    /// Whether a parameter or input of instance `k` is unknown or extreme: more than 1e6
-    /// times its start value (or 1e6 if that is 0), or non-zero and below 1e-6 of it.
-    fn extreme_settings(&self, k: usize) -> bool {
-        let m: &Model = self.m;
-        self.slots[k].sh.values.iter().zip(&m.vars).any(|(v, var)| {
-            let start = var.start.unwrap_or(0.0).abs();
-            var.is_setting()
-                && var.ty == Ty::Real
-                && v.map_or(true, |v| {
-                    v.abs() > 1e6 * start.max(1.0) || (v != 0.0 && v.abs() < 1e-6 * start)
-                })
-        })
     }
 
     fn get_boolean(&mut self, k: usize) {
@@ -1741,6 +1732,9 @@ impl<'a> Fuzzer<'a> {
         let below = var.min.is_some_and(|lo| v < lo);
         let above = var.max.is_some_and(|hi| v > hi);
         match var.causality {
+            // joint inputs outside their declared range are refused (checklist §7.10,
+            // src/fmi2/variables.rs INPUT_RANGES); only stimulations are clamped
+            Causality::Input if (below || above) && !var.name.ends_with(".u") => SetClass::Refuse,
             Causality::Input if below || above => SetClass::ClampOrRefuse(v.clamp(
                 var.min.unwrap_or(f64::NEG_INFINITY),
                 var.max.unwrap_or(f64::INFINITY),
@@ -2806,6 +2800,14 @@ impl<'a> Fuzzer<'a> {
             });
             self.stats.successful_steps += 1;
             self.stats.simulated_time += end - now;
+            // a runaway must end in fmi2Error, not be stepped on (checklist §7.10)
+            if let Some(what) = self.beyond_bounds(k) {
+                self.violate(
+                    &pre,
+                    Basis::Contract,
+                    format!("fmi2OK from fmi2DoStep but {what}: a runaway must give fmi2Error"),
+                );
+            }
             let sh = &mut self.slots[k].sh;
             sh.time = if valid { Some(end) } else { None };
             if self.rng.chance(0.3) {

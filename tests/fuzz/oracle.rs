@@ -251,69 +251,44 @@ pub enum Basis {
 /// Known findings: differences between the crate and the standard (as read here) or the
 /// project's requirements, found by this harness and reported rather than "fixed" in the
 /// oracle. By default they are counted and listed; with `ARM26_FUZZ_STRICT=1` each
-/// occurrence is a failure like any other violation.
+/// occurrence of a non-deliberate one is a failure like any other violation. A
+/// *deliberate* deviation is a documented choice (see its doc and `src/fmi2/exports.rs`):
+/// counted and listed, also in strict mode, never a failure.
+///
+/// Fixed findings, now hard violations of the oracle (so a regression fails every run):
+/// a runaway stepped with fmi2OK until the outputs were Inf (every step now checks the
+/// state, the outputs and bounds of the joint speeds and angles), huge or tiny settings
+/// that gave Inf/NaN outputs (every Real parameter and input has a declared range that
+/// fmi2SetReal enforces), crafted FMU states with out-of-range settings or unphysical
+/// state vectors (fmi2DeSerializeFMUstate runs the setters' checks and the step bounds),
+/// fmi2SetupExperiment's tolerance leaving the range of the `tolerance` parameter (now
+/// clamped with fmi2Warning), and fmi2Warning without a message once logStatusWarning was
+/// switched off (non-OK statuses are now always logged).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Deviation {
-    /// fmi2Warning returned without a log message after the master switched the
-    /// logStatusWarning category off (fmi2SetDebugLogging). FMI 2.0 §2.1.3: on fmi2Warning
-    /// "function logger was called"; §2.1.5: fmi2SetDebugLogging controls *debug* logging.
-    WarningNotLogged,
     /// A status query the FMU cannot answer returns fmi2Error. FMI 2.0 §4.2.3
     /// (fmi2Get*Status): "If a status is required which cannot be retrieved by the slave it
     /// returns fmi2Discard"; §2.1.3 lists fmiGetXXXStatus among the functions that may
-    /// return fmi2Discard. (The project checklist §1 asks for fmi2Error instead.)
+    /// return fmi2Discard. Deliberate: the project checklist §1 asks for fmi2Error
+    /// ("Functions for unsupported capabilities (... asynchronous status) must exist, log
+    /// a message, and return fmi2Error"), as the Reference FMUs do.
     StatusQueryError,
-    /// fmi2SetupExperiment's tolerance is stored in the `tolerance` parameter: the
-    /// parameter changes without fmi2SetReal, and can leave its declared range
-    /// [1e-12, 0.01] (fmi2SetupExperiment accepts (0, 1)). FMI 2.0 §2.2.7 (min/max).
-    ToleranceParameterAliased,
-    /// An FMU state deserialized from a mutated buffer with a valid checksum is accepted
-    /// although it holds values the setters refuse (a stimulation or parameter outside its
-    /// declared range) or that make fmi2GetReal return fmi2OK with Inf/NaN (a start time,
-    /// a state vector far from physical). `src/fmi2/snapshot.rs` promises such buffers are
-    /// rejected; checklist §7.8 (reject bad buffers), §7.10 (never a NaN output).
-    CraftedStateNotValidated,
-    /// A huge but finite parameter or input (e.g. an external torque of -1.8e308 N m) is
-    /// accepted, and fmi2GetReal then returns fmi2OK with Inf/NaN outputs. Checklist §7.10;
-    /// issue 6 ("never a NaN output": bounded outputs or a clean fmi2Error).
-    ExtremeValuesNotFinite,
-    /// A run that runs away (e.g. negative damping with an inertia change near the
-    /// admissible limit) is stepped with fmi2OK to astronomically large but finite states
-    /// (an elbow velocity of -1.4e199 rad/s was seen), until the derived outputs (constraint
-    /// forces) overflow and fmi2GetReal returns fmi2OK with Inf. Checklist §7.10 ("if the
-    /// state becomes non-finite, return fmi2Error"); issue 6 (bounded outputs or fmi2Error).
-    RunawayNotStopped,
 }
 
 impl Deviation {
-    pub const ALL: [Deviation; 6] = [
-        Deviation::WarningNotLogged,
-        Deviation::StatusQueryError,
-        Deviation::ToleranceParameterAliased,
-        Deviation::CraftedStateNotValidated,
-        Deviation::ExtremeValuesNotFinite,
-        Deviation::RunawayNotStopped,
-    ];
+    pub const ALL: [Deviation; 1] = [Deviation::StatusQueryError];
+
+    /// A documented choice rather than a defect: never a failure, also in strict mode.
+    pub fn deliberate(self) -> bool {
+        match self {
+            Deviation::StatusQueryError => true,
+        }
+    }
 
     pub fn describe(self) -> &'static str {
         match self {
-            Deviation::WarningNotLogged => {
-                "fmi2Warning without a log message once logStatusWarning is switched off (FMI 2.0 §2.1.3 vs §2.1.5)"
-            }
             Deviation::StatusQueryError => {
-                "unavailable fmi2Get*Status kinds return fmi2Error, not fmi2Discard (FMI 2.0 §4.2.3, §2.1.3)"
-            }
-            Deviation::ToleranceParameterAliased => {
-                "fmi2SetupExperiment's tolerance overwrites the `tolerance` parameter, even outside its declared [min, max] (FMI 2.0 §2.2.7)"
-            }
-            Deviation::ExtremeValuesNotFinite => {
-                "huge finite parameters/inputs are accepted and give Inf/NaN outputs with fmi2OK (checklist §7.10, issue 6)"
-            }
-            Deviation::RunawayNotStopped => {
-                "a runaway is stepped with fmi2OK to |velocity| ~ 1e199 rad/s until outputs are Inf, still fmi2OK (checklist §7.10, issue 6)"
-            }
-            Deviation::CraftedStateNotValidated => {
-                "a re-checksummed mutated FMU state with out-of-range settings or Inf/NaN outputs is accepted (snapshot.rs doc, checklist §7.8, §7.10)"
+                "unavailable fmi2Get*Status kinds return fmi2Error, not fmi2Discard (FMI 2.0 §4.2.3, §2.1.3; deliberate: checklist §1)"
             }
         }
     }
