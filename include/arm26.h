@@ -11,7 +11,7 @@
 #include "fmi2Functions.h"
 
 /* GUID of this build's modelDescription.xml: pass it to fmi2Instantiate. */
-#define ARM26_GUID "{f6da56c6-8e16-7a59-619d-fd8218fc990e}"
+#define ARM26_GUID "{02138f4a-1971-ebcb-124a-553aeb1dddd2}"
 
 
 /**

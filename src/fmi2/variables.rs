@@ -732,7 +732,7 @@ fn build() -> Vec<Variable> {
         (
             ARM26_VR_TOLERANCE,
             "tolerance".into(),
-            "relative tolerance of the integrator (absolute: 1e-3 of it)".into(),
+            "relative tolerance of the integrator (absolute: 1e-3 of it); reads back the tolerance in use: fmi2SetupExperiment's, clamped into this range with a warning, unless set later".into(),
             None,
             Some(1e-12),
             Some(1e-2),

@@ -1308,7 +1308,7 @@ impl<'a> Fuzzer<'a> {
                     status_name(want)
                 )
             });
-            if clamped && status == WARNING {
+            if clamped && status == WARNING && pre.logs {
                 let named = msgs.iter().any(|m| {
                     m.status == WARNING
                         && m.text.contains(&format!("{tol:e}"))
