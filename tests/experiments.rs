@@ -81,6 +81,7 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
         "extension_with: the pulse raises",
         "extension_against: the pulse lowers",
         "flexion with a pulse against the movement raises",
+        "dynamic: feedback share below",
     ] {
         assert!(
             holds(f),
@@ -88,12 +89,15 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
             arm26::master::report::summary_terminal(r)
         );
     }
-    // fails with them (reported, not hidden): the 25 ms feedback share of the extension
-    // with a pulse exceeds the paper's 16 %
-    let f = "dynamic: feedback share below";
-    assert!(!holds(f), "now holds, update the README and this test: {f}");
+    // all 16 hold with them; the summary says so and marks none as failing
     let md = arm26::master::report::summary_markdown(r);
-    assert!(md.contains("| finding | holds | detail |") && md.contains("**no**"));
+    assert!(md.contains("| finding | holds | detail |") && !md.contains("**no**"));
+    assert!(md.contains("16 of 16"), "{md}");
+    // a failing finding is marked, not hidden
+    let mut failing = r.clone();
+    failing.findings[3].holds = false;
+    let md = arm26::master::report::summary_markdown(&failing);
+    assert!(md.contains("**no**") && md.contains("15 of 16"), "{md}");
 }
 
 #[test]
