@@ -309,9 +309,17 @@ fn explore(
         indicatif::ProgressStyle::with_template("{elapsed:>4} [{bar:30}] {pos}/{len} settings")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
+    // without a terminal (a log file, CI) the bar is hidden: a line every tenth instead
+    let hidden = bar.is_hidden();
     let progress = |done: usize, total: usize| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
+        if hidden && (done % (total / 10).max(1) == 0 || done == total) {
+            eprintln!(
+                "arm26 explore: {done}/{total} settings, {:.0} s",
+                start.elapsed().as_secs_f64()
+            );
+        }
     };
     let x = explore::explore(&fmu, &params, &grid, &budget, refine, &progress)
         .map_err(|e| e.to_string())?;
