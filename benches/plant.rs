@@ -1,6 +1,10 @@
 //! Plant benchmarks: one right-hand-side evaluation, and the 1 s reference flexion at the
 //! default tolerance (switching only at the phase boundaries, and with a 1 ms input hold).
 //! Target (issue 2): the 1 s movement in ≤ 0.5 ms median on one core (≥ 2000× real time).
+//!
+//! Run: `cargo bench --bench plant`. The RHS count is printed with the figures; the time
+//! is almost all right-hand sides (a profile: path solves, MTU force balances, skeleton),
+//! the integrator's own arithmetic a few per cent.
 
 use arm26::model::{state, Arm26, ArmParams, Inputs};
 use arm26::reference;
@@ -64,6 +68,25 @@ fn benches(c: &mut Criterion) {
         probe.stats().rejected,
         probe_1ms.stats().rhs,
         probe_1ms.stats().steps
+    );
+    // a quick median outside criterion, to put the time per RHS next to the count
+    let mut times: Vec<f64> = (0..101)
+        .map(|_| {
+            let t0 = std::time::Instant::now();
+            let mut s = sim.clone();
+            flexion(&mut s);
+            black_box(s.elbow_angle());
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    println!(
+        "reference flexion: median of 101 runs {:.3} ms = {:.0}x real time, {:.3} us per RHS \
+         (target <= 0.5 ms)",
+        median * 1e3,
+        reference::DURATION / median,
+        median * 1e6 / probe.stats().rhs as f64
     );
     c.bench_function("reference_flexion_1s", |b| {
         b.iter(|| {

@@ -283,9 +283,9 @@ impl Arm26 {
         dx[state::THETA + 1] = omega[1];
         dx[state::OMEGA] = alpha[0];
         dx[state::OMEGA + 1] = alpha[1];
-        // Σ v·0 is 0 exactly when every v is finite (∞·0 and NaN give NaN); one pass
-        // without a branch per entry
-        dx.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0
+        // every entry finite: one pass without a branch per entry, and without the serial
+        // chain of floating-point additions of a sum
+        dx.iter().fold(true, |ok, v| ok & v.is_finite())
     }
 
     /// Every derived quantity at state `x` with inputs `u`.
