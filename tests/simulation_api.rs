@@ -176,3 +176,22 @@ fn initial_state_errors_name_the_value() {
     let err = Simulation::new(model, &bad).expect_err("u > 1");
     assert!(err.to_string().contains("Elbow_flexor"), "{err}");
 }
+
+#[test]
+fn the_output_screen_sees_a_bad_value_in_any_nested_field() {
+    let ev = sim().evaluate();
+    assert!(ev.all_below(1e150));
+    assert!(!ev.all_below(1e-3), "some output exceeds 1e-3");
+    let mut bad = ev;
+    bad.muscles[3].path.units[1][0] = f64::NAN;
+    assert!(!bad.all_below(1e150));
+    let mut bad = ev;
+    bad.muscles[5].contact_force[1][1] = f64::INFINITY;
+    assert!(!bad.all_below(1e150));
+    let mut bad = ev;
+    bad.muscles[0].forces.f_sde = -2e150;
+    assert!(!bad.all_below(1e150));
+    let mut bad = ev;
+    bad.muscle_force_on_segment[1][0] = f64::NAN;
+    assert!(!bad.all_below(1e150));
+}

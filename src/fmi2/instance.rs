@@ -64,6 +64,12 @@ pub fn check_physical(sim: &Simulation, ev: &Evaluation, tables: &Tables) -> Res
             ));
         }
     }
+    // every output is finite when every quantity it derives from is below 1e150 (the
+    // largest derived output, a norm, then stays below 1.5e150); only otherwise look for
+    // the output to name (a walk over the variable table: 2.5 us a step, the screen 0.1)
+    if ev.all_below(1e150) {
+        return Ok(());
+    }
     for var in tables.vars() {
         if let Some(v) = variables::read_output(var, ev).filter(|v| !v.is_finite()) {
             return Err(format!("{} = {v} is not finite", var.name));

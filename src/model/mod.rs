@@ -101,6 +101,97 @@ pub struct Evaluation {
     pub muscle_force_on_segment: [Vec2; N_JOINTS],
 }
 
+/// Whether every value of `v` is below `bound` in magnitude (false for NaN and ±∞).
+fn all_below(v: &[f64], bound: f64) -> bool {
+    v.iter().fold(true, |ok, x| ok & (x.abs() < bound))
+}
+
+impl MuscleState {
+    /// Whether every quantity of this muscle is below `bound` in magnitude (false for a
+    /// NaN or an infinity). The fields are destructured without `..`, so a new field
+    /// cannot be forgotten here.
+    pub fn all_below(&self, bound: f64) -> bool {
+        let MuscleState {
+            stimulation,
+            gamma,
+            activation,
+            l_ce,
+            l_mtu,
+            v_mtu,
+            forces,
+            moment_arm,
+            path,
+            contact_force,
+        } = self;
+        let MtuForces {
+            v_ce,
+            f_isom,
+            f_ce,
+            f_pee,
+            f_see,
+            f_sde,
+            f_mtu,
+        } = forces;
+        let PathState {
+            s,
+            points,
+            units,
+            length,
+            dlength,
+        } = path;
+        let scalars = [
+            *stimulation,
+            *gamma,
+            *activation,
+            *l_ce,
+            *l_mtu,
+            *v_mtu,
+            *v_ce,
+            *f_isom,
+            *f_ce,
+            *f_pee,
+            *f_see,
+            *f_sde,
+            *f_mtu,
+            *length,
+        ];
+        all_below(&scalars, bound)
+            & all_below(moment_arm, bound)
+            & all_below(s, bound)
+            & all_below(dlength, bound)
+            & points
+                .iter()
+                .chain(units)
+                .chain(contact_force)
+                .fold(true, |ok, p| ok & all_below(p, bound))
+    }
+}
+
+impl Evaluation {
+    /// Whether every quantity is below `bound` in magnitude (false for a NaN or an
+    /// infinity): a cheap screen over all outputs (fields destructured without `..`).
+    pub fn all_below(&self, bound: f64) -> bool {
+        let Evaluation {
+            muscles,
+            angle,
+            velocity,
+            acceleration,
+            muscle_torque,
+            applied_torque,
+            constraint_force,
+            muscle_force_on_segment,
+        } = self;
+        muscles.iter().fold(true, |ok, m| ok & m.all_below(bound))
+            & [angle, velocity, acceleration, muscle_torque, applied_torque]
+                .iter()
+                .fold(true, |ok, a| ok & all_below(&a[..], bound))
+            & constraint_force
+                .iter()
+                .chain(muscle_force_on_segment)
+                .fold(true, |ok, v| ok & all_below(v, bound))
+    }
+}
+
 /// The constant plant: validated parameters and derived constants.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Arm26 {
