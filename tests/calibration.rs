@@ -18,6 +18,14 @@ fn params() -> ControlParams {
     .unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// The flexion with its open loop started far from the committed optimum.
+fn far_start(p: &ControlParams) -> arm26::master::params::Movement {
+    let mut m = p.flexion;
+    m.u_acc = 0.3;
+    m.t1 = 0.6;
+    m
+}
+
 #[test]
 fn the_equilibria_hold_the_arm_still_for_one_second() {
     let fmu = common::load_fmu();
@@ -64,10 +72,7 @@ fn the_equilibria_hold_the_arm_still_for_one_second() {
 fn the_bayesian_optimised_open_loop_tracks_minimum_jerk() {
     let fmu = common::load_fmu();
     let p = params();
-    // from a start far from the committed optimum
-    let mut m = p.flexion;
-    m.u_acc = 0.3;
-    m.t1 = 0.6;
+    let m = far_start(&p);
     let fit = openloop::fit_open_loop(&fmu, &p, &m, &FitBudget::default())
         .unwrap_or_else(|e| panic!("{e}"));
     assert!(
@@ -90,9 +95,7 @@ fn the_bayesian_optimised_open_loop_tracks_minimum_jerk() {
 fn a_fit_on_the_explore_grid_tracks_minimum_jerk_on_the_fine_grid() {
     let fmu = common::load_fmu();
     let p = params();
-    let mut m = p.flexion;
-    m.u_acc = 0.3;
-    m.t1 = 0.6;
+    let mut m = far_start(&p);
     // the budget `arm26 explore` uses: simulations stop every 10 ms, not every 1 ms
     let budget = FitBudget {
         bayes: 30,
