@@ -18,7 +18,6 @@ use crate::model::{
     ActivationParams, ArmParams, Evaluation, MtuParams, MuscleState, JOINT_NAMES, MUSCLE_NAMES,
     N_ELLIPSES, N_JOINTS, N_MUSCLES,
 };
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock, PoisonError, Weak};
 
 /// Configuration of an instance: everything a parameter can set.
@@ -922,8 +921,12 @@ fn build() -> Vec<Variable> {
 pub struct Tables {
     /// The variables, in the order of `ModelVariables` (1-based XML index = position + 1).
     vars: Vec<Variable>,
-    /// Position in `vars` by (value reference, is Boolean).
-    index: HashMap<(u32, bool), usize>,
+    /// Position in `vars` + 1 (0: no such variable), indexed by value reference, for the
+    /// non-Boolean ([0]) and the Boolean ([1]) variables: a lookup is an index, not a hash
+    /// (a master reads ~170 outputs a communication step; hashing took an eighth of a
+    /// 1 ms-stepped run). The value references lie below 7000, so each table holds a few
+    /// thousand entries.
+    index: [Vec<u32>; 2],
 }
 
 /// The tables of the live holders (instances, a pinned in-process copy); empty (no
@@ -933,11 +936,15 @@ static LIVE: Mutex<Weak<Tables>> = Mutex::new(Weak::new());
 impl Tables {
     fn build() -> Self {
         let vars = build();
-        let index = vars
-            .iter()
-            .enumerate()
-            .map(|(k, v)| ((v.vr, v.ty == Type::Boolean), k))
-            .collect();
+        let mut index = [Vec::new(), Vec::new()];
+        for (k, v) in vars.iter().enumerate() {
+            let t = &mut index[usize::from(v.ty == Type::Boolean)];
+            let at = v.vr as usize;
+            if t.len() <= at {
+                t.resize(at + 1, 0);
+            }
+            t[at] = k as u32 + 1;
+        }
         Self { vars, index }
     }
 
@@ -962,9 +969,8 @@ impl Tables {
     /// The variable with value reference `vr` and type `ty`.
     #[inline]
     pub fn lookup(&self, vr: u32, ty: Type) -> Option<&Variable> {
-        self.index
-            .get(&(vr, ty == Type::Boolean))
-            .map(|&k| &self.vars[k])
+        let k = *self.index[usize::from(ty == Type::Boolean)].get(vr as usize)?;
+        self.vars.get((k as usize).checked_sub(1)?)
     }
 }
 
@@ -1053,6 +1059,15 @@ mod tests {
                 tables.lookup(v.vr, v.ty).map(|x| x.name.as_str()),
                 Some(v.name.as_str())
             );
+        }
+        // every other value reference, of either kind, is unknown
+        let known: std::collections::HashSet<(u32, bool)> = vrs.iter().copied().collect();
+        for vr in (0..8000).chain([u32::MAX - 1, u32::MAX]) {
+            for ty in [Type::Real, Type::Boolean] {
+                if !known.contains(&(vr, ty == Type::Boolean)) {
+                    assert!(tables.lookup(vr, ty).is_none(), "{vr} {ty:?}");
+                }
+            }
         }
     }
 
