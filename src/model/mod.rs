@@ -12,6 +12,7 @@
 pub mod activation;
 pub mod equilibrium;
 pub mod error;
+mod locked_path;
 pub mod muscle;
 pub mod params;
 pub mod path;
@@ -205,6 +206,10 @@ pub struct Arm26 {
     slots: [[Vec2; N_ELLIPSES]; N_MUSCLES],
     /// sin and cos of the locked shoulder angle (computed once, as `Pose::new` would).
     shoulder_sin_cos: (f64, f64),
+    /// With the shoulder locked, the fast path of `derivatives` for each muscle that
+    /// reaches the forearm (`locked_path`: a verified guess of the active set per θ_e;
+    /// built on the first `derivatives`).
+    locked_path: locked_path::LockedPaths,
 }
 
 impl Arm26 {
@@ -235,6 +240,10 @@ impl Arm26 {
         });
         let slots = core::array::from_fn(|i| path::slots(&params.muscles[i].path));
         let shoulder_sin_cos = params.options.shoulder_angle.sin_cos();
+        let locked_path = locked_path::LockedPaths::new(
+            &params,
+            core::array::from_fn(|i| locked && fixed_path[i].is_none()),
+        );
         Ok(Self {
             params,
             mtu,
@@ -242,6 +251,7 @@ impl Arm26 {
             fixed_path,
             slots,
             shoulder_sin_cos,
+            locked_path,
         })
     }
 
@@ -335,6 +345,7 @@ impl Arm26 {
         *dx = [0.0; state::N];
         let pose = self.pose(theta);
         if opts.muscles {
+            let fast = self.locked_path.get();
             for i in 0..N_MUSCLES {
                 let mp = &self.params.muscles[i];
                 let l_ce = x[state::L_CE + i];
@@ -343,13 +354,16 @@ impl Arm26 {
                 }
                 let gamma = x[state::GAMMA + i];
                 // only l_MTU and its derivative are needed here: no copy of a fixed path
-                let (length, dlength) = match &self.fixed_path[i] {
-                    Some(p) => (p.length, p.dlength),
-                    None => {
-                        let p = path::solve_with_slots(&mp.path, &self.slots[i], &pose);
-                        (p.length, p.dlength)
-                    }
-                };
+                let (length, dlength) =
+                    match (&self.fixed_path[i], fast.and_then(|f| f[i].as_ref())) {
+                        (Some(p), _) => (p.length, p.dlength),
+                        // locked shoulder: a verified guess, else the general solver
+                        (None, Some(lp)) => lp.length(theta[1], &pose),
+                        (None, None) => {
+                            let p = path::solve_with_slots(&mp.path, &self.slots[i], &pose);
+                            (p.length, p.dlength)
+                        }
+                    };
                 let v_mtu = dlength[0] * omega[0] + dlength[1] * omega[1];
                 let mtu = &self.mtu[i];
                 let q = activation::activity(&mp.activation, gamma, mtu.relative_length(l_ce));

@@ -20,6 +20,13 @@
 //!   logged l_MTU to < 4e-10 m, and to ≈3e-16 m on the shipped samples.
 //! - An ellipse counts as active when its deflection point sits at an end of its slot;
 //!   in the interior the path passes straight through and the contact force is exactly 0.
+//! - ∂l_MTU/∂θ is evaluated at the rounded optimum. Where an interior deflection point lies
+//!   within a few mm of a neighbour on the other side of the elbow, the rounding of the
+//!   two points over their distance enters that segment's unit vector and the derivative
+//!   loses digits: 4e-12 m/rad (2e-10 relative) for `biart_extensor` at θ_e = 12.31°,
+//!   1e-7 m apart (`locked_path`, whose reduced polyline has no such segment, checks this
+//!   against a 50-digit reference). With the shoulder locked, `Arm26::derivatives` takes
+//!   l_MTU and ∂l_MTU/∂θ from `locked_path` where its tabulated guess verifies.
 
 use super::params::{PathParams, N_ELLIPSES, N_JOINTS};
 use super::skeleton::{add, dot, norm, perp, scale, sub, Pose, Vec2};
