@@ -4,9 +4,15 @@
 //!
 //! A call either reaches its end time or leaves the simulation exactly as it was before
 //! the call and returns an error naming the time and the cause.
+//!
+//! With the shoulder locked, the muscles that do not reach the forearm form a subsystem of
+//! their own (`model::Part`): a call integrates the coupled part (the elbow and its
+//! muscles) and then the decoupled part over the same interval, each with its own steps
+//! and error control at the same tolerances. The decoupled part starts from the step
+//! proposal the coupled part started with, so a saved state still continues bit for bit.
 
 use crate::model::{
-    state, Arm26, Evaluation, Inputs, ModelError, State, StepFailure, MUSCLE_NAMES, N_JOINTS,
+    state, Arm26, Evaluation, Inputs, ModelError, Part, State, StepFailure, MUSCLE_NAMES, N_JOINTS,
     N_MUSCLES,
 };
 use crate::solver::{self, Control, Outcome, Stats};
@@ -255,18 +261,40 @@ impl Simulation {
             return Ok(());
         }
         let (x0, t0, h0) = (self.x, self.t, self.h);
-        let model = &self.model;
-        let inputs = self.inputs;
-        let mut rhs = |y: &State, dy: &mut State| model.derivatives(y, &inputs, dy);
-        let out = solver::integrate(
-            &mut rhs,
-            &mut self.x,
+        let (model, inputs, control) = (&self.model, &self.inputs, &self.control);
+        let split = model.splits();
+        let first = if split { Part::Coupled } else { Part::All };
+        let (x, stats) = (&mut self.x, &mut self.stats);
+        let mut out = advance(
+            model,
+            first,
+            inputs,
+            x,
             &mut self.t,
             t_end,
             &mut self.h,
-            &self.control,
-            &mut self.stats,
+            control,
+            stats,
         );
+        if out == Outcome::Done && split {
+            // the decoupled muscles over the same interval, from the step proposal the
+            // coupled part started with (so a restored state continues bit for bit)
+            let (mut t, mut h) = (t0, h0);
+            out = advance(
+                model,
+                Part::Decoupled,
+                inputs,
+                x,
+                &mut t,
+                t_end,
+                &mut h,
+                control,
+                stats,
+            );
+            if out != Outcome::Done {
+                self.t = t;
+            }
+        }
         let cause = match out {
             Outcome::Done => {
                 self.t = t_end;
@@ -295,4 +323,21 @@ impl Simulation {
     pub fn elbow_angle(&self) -> f64 {
         self.x[state::THETA + 1]
     }
+}
+
+/// Integrates one [`Part`] of the state from `*t` to `t_end` with the inputs held.
+#[allow(clippy::too_many_arguments)]
+fn advance(
+    model: &Arm26,
+    part: Part,
+    inputs: &Inputs,
+    x: &mut State,
+    t: &mut f64,
+    t_end: f64,
+    h: &mut f64,
+    control: &Control,
+    stats: &mut Stats,
+) -> Outcome {
+    let mut rhs = |y: &State, dy: &mut State| model.derivatives_of(part, y, inputs, dy);
+    solver::integrate(&mut rhs, x, t, t_end, h, control, stats)
 }

@@ -210,6 +210,26 @@ pub struct Arm26 {
     /// reaches the forearm (`locked_path`: a verified guess of the active set per θ_e;
     /// built on the first `derivatives`).
     locked_path: locked_path::LockedPaths,
+    /// Muscles whose states form a subsystem of their own (see [`Part`]).
+    decoupled: [bool; N_MUSCLES],
+}
+
+/// Which part of the state a right-hand-side evaluation covers.
+///
+/// With the shoulder locked, a muscle that does not reach the forearm has a constant path
+/// (its l_MTU and moment arms never change), and its force acts only on the locked
+/// shoulder, whose torque moves nothing: its fibre length and γ form a subsystem of their
+/// own, which neither drives the elbow nor is driven by it. The simulation integrates the
+/// two parts separately, each with its own steps and error control, so the muscles of the
+/// moving elbow are not evaluated again at every stage of a quiet subsystem and back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The whole state.
+    All,
+    /// The joints and the muscles coupled to them; the decoupled muscles' derivatives are 0.
+    Coupled,
+    /// Only the decoupled muscles; every other derivative is 0.
+    Decoupled,
 }
 
 impl Arm26 {
@@ -244,6 +264,8 @@ impl Arm26 {
             &params,
             core::array::from_fn(|i| locked && fixed_path[i].is_none()),
         );
+        // a fixed path exists only with the shoulder locked, for a muscle off the forearm
+        let decoupled = core::array::from_fn(|i| fixed_path[i].is_some());
         Ok(Self {
             params,
             mtu,
@@ -252,12 +274,21 @@ impl Arm26 {
             slots,
             shoulder_sin_cos,
             locked_path,
+            decoupled,
         })
     }
 
     /// The parameters.
     pub fn params(&self) -> &ArmParams {
         &self.params
+    }
+
+    /// Whether the state splits into a coupled and a decoupled part ([`Part`]): the
+    /// shoulder locked, the muscles on, and at least one muscle in each part.
+    pub fn splits(&self) -> bool {
+        self.params.options.muscles
+            && self.decoupled.iter().any(|&d| d)
+            && self.decoupled.iter().any(|&d| !d)
     }
 
     /// The MTU of muscle `i` with its derived constants.
@@ -338,15 +369,31 @@ impl Arm26 {
     /// The right-hand side ẋ = f(x, u). Returns false when the state is unphysical
     /// (non-positive fibre length) or the result is not finite.
     pub fn derivatives(&self, x: &State, u: &Inputs, dx: &mut State) -> bool {
+        self.derivatives_of(Part::All, x, u, dx)
+    }
+
+    /// The right-hand side of one [`Part`] of the state (as [`Arm26::derivatives`], with
+    /// the derivatives outside the part set to 0). `Part::Coupled` and `Part::Decoupled`
+    /// together give exactly `Part::All`.
+    pub fn derivatives_of(&self, part: Part, x: &State, u: &Inputs, dx: &mut State) -> bool {
         let theta = self.angles(x);
         let omega = self.velocities(x);
         let opts = &self.params.options;
         let mut tau_mus = [0.0; 2];
         *dx = [0.0; state::N];
-        let pose = self.pose(theta);
+        // the decoupled muscles' paths are fixed: no pose needed (no sin/cos)
+        let pose = (part != Part::Decoupled).then(|| self.pose(theta));
         if opts.muscles {
             let fast = self.locked_path.get();
             for i in 0..N_MUSCLES {
+                let outside = match part {
+                    Part::All => false,
+                    Part::Coupled => self.decoupled[i],
+                    Part::Decoupled => !self.decoupled[i],
+                };
+                if outside {
+                    continue;
+                }
                 let mp = &self.params.muscles[i];
                 let l_ce = x[state::L_CE + i];
                 if !(l_ce > 0.0) {
@@ -355,14 +402,16 @@ impl Arm26 {
                 let gamma = x[state::GAMMA + i];
                 // only l_MTU and its derivative are needed here: no copy of a fixed path
                 let (length, dlength) =
-                    match (&self.fixed_path[i], fast.and_then(|f| f[i].as_ref())) {
-                        (Some(p), _) => (p.length, p.dlength),
+                    match (&self.fixed_path[i], fast.and_then(|f| f[i].as_ref()), &pose) {
+                        (Some(p), _, _) => (p.length, p.dlength),
                         // locked shoulder: a verified guess, else the general solver
-                        (None, Some(lp)) => lp.length(theta[1], &pose),
-                        (None, None) => {
-                            let p = path::solve_with_slots(&mp.path, &self.slots[i], &pose);
+                        (None, Some(lp), Some(pose)) => lp.length(theta[1], pose),
+                        (None, None, Some(pose)) => {
+                            let p = path::solve_with_slots(&mp.path, &self.slots[i], pose);
                             (p.length, p.dlength)
                         }
+                        // a moving path is never in the decoupled part
+                        (None, _, None) => return false,
                     };
                 let v_mtu = dlength[0] * omega[0] + dlength[1] * omega[1];
                 let mtu = &self.mtu[i];
@@ -375,9 +424,28 @@ impl Arm26 {
                     activation::gamma_dot(&mp.activation, u.stimulation[i], gamma);
             }
         }
+        if let Some(pose) = &pose {
+            self.joint_rates(u, pose, omega, tau_mus, dx);
+        }
+        // every entry finite: one pass without a branch per entry, and without the serial
+        // chain of floating-point additions of a sum
+        dx.iter().fold(true, |ok, v| ok & v.is_finite())
+    }
+
+    /// Writes θ̇ and θ̈ into `dx` for muscle torques `tau_mus` [N m].
+    #[inline]
+    fn joint_rates(
+        &self,
+        u: &Inputs,
+        pose: &Pose,
+        omega: [f64; 2],
+        tau_mus: [f64; 2],
+        dx: &mut State,
+    ) {
+        let opts = &self.params.options;
         let tau = self.applied(u, omega, tau_mus);
         let alpha = self.skeleton.accelerations(
-            &pose,
+            pose,
             omega,
             tau,
             self.total_added_inertia(u),
@@ -388,9 +456,6 @@ impl Arm26 {
         dx[state::THETA + 1] = omega[1];
         dx[state::OMEGA] = alpha[0];
         dx[state::OMEGA + 1] = alpha[1];
-        // every entry finite: one pass without a branch per entry, and without the serial
-        // chain of floating-point additions of a sum
-        dx.iter().fold(true, |ok, v| ok & v.is_finite())
     }
 
     /// Every derived quantity at state `x` with inputs `u`.
