@@ -54,6 +54,31 @@ pub struct Simulation {
     control: Control,
     h: f64,
     stats: Stats,
+    /// f(x) where the last call ended, per part integrated (first same as last).
+    fsal: [Option<Fsal>; 2],
+}
+
+/// The right-hand side of one part at the point where a call ended, with what it was
+/// computed from: a call that starts from the same values (bit for bit) reuses it, so the
+/// result is the same as evaluating it again (a cache that needs no invalidation).
+#[derive(Debug, Clone, Copy)]
+struct Fsal {
+    x: State,
+    inputs: Inputs,
+    f: State,
+}
+
+/// Whether two slices hold the same values bit for bit.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+/// Whether two input sets are the same bit for bit.
+fn same_inputs(a: &Inputs, b: &Inputs) -> bool {
+    same_bits(&a.stimulation, &b.stimulation)
+        && same_bits(&a.external_torque, &b.external_torque)
+        && same_bits(&a.extra_damping, &b.extra_damping)
+        && same_bits(&a.extra_inertia, &b.extra_inertia)
 }
 
 const JOINT_INPUTS: [[&str; 2]; 3] = [
@@ -79,6 +104,7 @@ impl Simulation {
             control: Control::default(),
             h: 0.0,
             stats: Stats::default(),
+            fsal: [None; 2],
         })
     }
 
@@ -155,6 +181,7 @@ impl Simulation {
         trial.x = s.x;
         trial.h = s.h;
         trial.stats = s.stats;
+        trial.fsal = [None; 2];
         *self = trial;
         Ok(())
     }
@@ -265,16 +292,16 @@ impl Simulation {
         let split = model.splits();
         let first = if split { Part::Coupled } else { Part::All };
         let (x, stats) = (&mut self.x, &mut self.stats);
+        let [fsal_first, fsal_decoupled] = &mut self.fsal;
         let mut out = advance(
             model,
             first,
             inputs,
             x,
-            &mut self.t,
-            t_end,
-            &mut self.h,
+            (&mut self.t, t_end, &mut self.h),
             control,
             stats,
+            fsal_first,
         );
         if out == Outcome::Done && split {
             // the decoupled muscles over the same interval, from the step proposal the
@@ -285,11 +312,10 @@ impl Simulation {
                 Part::Decoupled,
                 inputs,
                 x,
-                &mut t,
-                t_end,
-                &mut h,
+                (&mut t, t_end, &mut h),
                 control,
                 stats,
+                fsal_decoupled,
             );
             if out != Outcome::Done {
                 self.t = t;
@@ -305,6 +331,7 @@ impl Simulation {
             Outcome::TooManySteps => StepFailure::TooManySteps(self.control.max_steps),
         };
         let failed_at = self.t;
+        self.fsal = [None; 2];
         self.x = x0;
         self.t = t0;
         self.h = h0;
@@ -325,19 +352,28 @@ impl Simulation {
     }
 }
 
-/// Integrates one [`Part`] of the state from `*t` to `t_end` with the inputs held.
+/// Integrates one [`Part`] of the state over `(t, t_end, h)` with the inputs held,
+/// starting from the part's right-hand side of the last call where it is still valid.
 #[allow(clippy::too_many_arguments)]
 fn advance(
     model: &Arm26,
     part: Part,
     inputs: &Inputs,
     x: &mut State,
-    t: &mut f64,
-    t_end: f64,
-    h: &mut f64,
+    (t, t_end, h): (&mut f64, f64, &mut f64),
     control: &Control,
     stats: &mut Stats,
+    cache: &mut Option<Fsal>,
 ) -> Outcome {
+    let mut known = cache
+        .filter(|c| model.reads_same(part, &c.x, x) && same_inputs(&c.inputs, inputs))
+        .map(|c| c.f);
     let mut rhs = |y: &State, dy: &mut State| model.derivatives_of(part, y, inputs, dy);
-    solver::integrate(&mut rhs, x, t, t_end, h, control, stats)
+    let out = solver::integrate_with(&mut rhs, x, t, t_end, h, control, stats, &mut known);
+    *cache = known.map(|f| Fsal {
+        x: *x,
+        inputs: *inputs,
+        f,
+    });
+    out
 }

@@ -193,5 +193,43 @@ fn a_saved_split_run_continues_bit_for_bit() {
     b.restore(&saved).expect("restore");
     b.step_to(0.4).expect("step");
     assert_eq!(a.state(), b.state());
-    assert_eq!(a.stats(), b.stats());
+    // the same steps; `a` reused the right-hand side its last call ended with (one per part)
+    assert_eq!(
+        (a.stats().steps, a.stats().rejected),
+        (b.stats().steps, b.stats().rejected)
+    );
+    assert_eq!(a.stats().rhs + 2, b.stats().rhs);
+}
+
+/// First same as last across calls: a call that starts where the last one ended, with the
+/// same inputs, reuses that call's last right-hand side. The run is bit-identical to one
+/// that evaluates it again (here forced by a save/restore before every call, which drops
+/// it), with one evaluation fewer per call and part.
+#[test]
+fn consecutive_calls_reuse_the_last_right_hand_side_bit_for_bit() {
+    let start = || Simulation::new(model(|_| ()), &reference::initial_conditions()).expect("sim");
+    let (mut reuse, mut fresh) = (start(), start());
+    let calls = 300;
+    for k in 0..calls {
+        let t = k as f64 * 1e-3;
+        for (i, u) in reference::stimulation(t).iter().enumerate() {
+            reuse.set_stimulation(i, *u).expect("u");
+            fresh.set_stimulation(i, *u).expect("u");
+        }
+        let saved = fresh.save();
+        fresh.restore(&saved).expect("restore");
+        reuse.step_to(t + 1e-3).expect("step");
+        fresh.step_to(t + 1e-3).expect("step");
+        assert_eq!(reuse.state(), fresh.state(), "t = {t}");
+    }
+    // reused on every call but the first and the two after a stimulation switch
+    // (0.1 s and 0.2 s), in both parts
+    let saved = fresh.stats().rhs - reuse.stats().rhs;
+    assert_eq!(
+        saved,
+        2 * (calls as u64 - 3),
+        "{:?} {:?}",
+        reuse.stats(),
+        fresh.stats()
+    );
 }

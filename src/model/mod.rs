@@ -291,6 +291,26 @@ impl Arm26 {
             && self.decoupled.iter().any(|&d| !d)
     }
 
+    /// Whether the right-hand side of `part` reads the same values (bit for bit) from the
+    /// states `a` and `b`, so that it has the same value at both for the same inputs.
+    pub fn reads_same(&self, part: Part, a: &State, b: &State) -> bool {
+        let muscle = |k: usize| match k {
+            state::L_CE..state::GAMMA => Some(k - state::L_CE),
+            state::GAMMA.. => Some(k - state::GAMMA),
+            _ => None,
+        };
+        (0..state::N).all(|k| {
+            let read = match (part, muscle(k)) {
+                (Part::All, _) => true,
+                (Part::Coupled, None) => true,
+                (Part::Coupled, Some(i)) => !self.decoupled[i],
+                (Part::Decoupled, None) => false,
+                (Part::Decoupled, Some(i)) => self.decoupled[i],
+            };
+            !read || a[k].to_bits() == b[k].to_bits()
+        })
+    }
+
     /// The MTU of muscle `i` with its derived constants.
     pub fn mtu(&self, i: usize) -> &Mtu {
         &self.mtu[i]
@@ -413,7 +433,13 @@ impl Arm26 {
                         // a moving path is never in the decoupled part
                         (None, _, None) => return false,
                     };
-                let v_mtu = dlength[0] * omega[0] + dlength[1] * omega[1];
+                // a fixed path does not move: l̇_MTU = 0 exactly (so the decoupled part
+                // reads no joint velocity)
+                let v_mtu = if self.fixed_path[i].is_some() {
+                    0.0
+                } else {
+                    dlength[0] * omega[0] + dlength[1] * omega[1]
+                };
                 let mtu = &self.mtu[i];
                 let q = activation::activity(&mp.activation, gamma, mtu.relative_length(l_ce));
                 let f = mtu.evaluate(length, v_mtu, l_ce, q);

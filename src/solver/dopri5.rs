@@ -38,7 +38,10 @@ const E7: f64 = -1.0 / 40.0;
 const _: [f64; 4] = [C2, C3, C4, C5];
 
 /// Advances `y` from `*t` toward `t_end` with Dopri5. Returns how it stopped; `*t`, `y` and
-/// `*h` (the next step proposal) always hold the last accepted point.
+/// `*h` (the next step proposal) always hold the last accepted point. `fsal`: f(y) at the
+/// start if known (else it is evaluated); on return f(y) at the end if it reached `t_end`,
+/// else `None` (see [`super::integrate_with`]).
+#[allow(clippy::too_many_arguments)]
 pub fn integrate<const N: usize>(
     f: &mut impl Rhs<N>,
     y: &mut [f64; N],
@@ -47,12 +50,18 @@ pub fn integrate<const N: usize>(
     h: &mut f64,
     ctl: &Control,
     stats: &mut Stats,
+    fsal: &mut Option<[f64; N]>,
 ) -> Outcome {
     let mut k1 = [0.0; N];
-    if !f.eval(y, &mut k1) {
-        return Outcome::NonFinite;
+    match fsal.take() {
+        Some(known) => k1 = known,
+        None => {
+            if !f.eval(y, &mut k1) {
+                return Outcome::NonFinite;
+            }
+            stats.rhs += 1;
+        }
     }
-    stats.rhs += 1;
     let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
         ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     let (mut ys, mut y1) = ([0.0; N], [0.0; N]);
@@ -64,6 +73,7 @@ pub fn integrate<const N: usize>(
     loop {
         let remaining = t_end - *t;
         if remaining <= 0.0 {
+            *fsal = Some(k1);
             return Outcome::Done;
         }
         if steps >= ctl.max_steps {

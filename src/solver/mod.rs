@@ -104,13 +104,34 @@ pub fn integrate<const N: usize>(
     ctl: &Control,
     stats: &mut Stats,
 ) -> Outcome {
+    integrate_with(f, y, t, t_end, h, ctl, stats, &mut None)
+}
+
+/// [`integrate`], first same as last across calls: `fsal` holds f(y) at the start if the
+/// caller knows it (the value the previous call left, for the same right-hand side at the
+/// same point), and on return f(y) at the end when the explicit method reached it
+/// (`None` otherwise). A known f(y) saves one evaluation; the result is bit-identical.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_with<const N: usize>(
+    f: &mut impl Rhs<N>,
+    y: &mut [f64; N],
+    t: &mut f64,
+    t_end: f64,
+    h: &mut f64,
+    ctl: &Control,
+    stats: &mut Stats,
+    fsal: &mut Option<[f64; N]>,
+) -> Outcome {
     if !(*h > 0.0) || !h.is_finite() {
         *h = initial_step(t_end - *t, ctl);
     }
     match ctl.method {
-        Method::Explicit => dopri5::integrate(f, y, t, t_end, h, ctl, stats),
-        Method::Implicit => rosenbrock::integrate(f, y, t, t_end, h, ctl, stats),
-        Method::Auto => match dopri5::integrate(f, y, t, t_end, h, ctl, stats) {
+        Method::Explicit => dopri5::integrate(f, y, t, t_end, h, ctl, stats, fsal),
+        Method::Implicit => {
+            *fsal = None;
+            rosenbrock::integrate(f, y, t, t_end, h, ctl, stats)
+        }
+        Method::Auto => match dopri5::integrate(f, y, t, t_end, h, ctl, stats, fsal) {
             Outcome::Done => Outcome::Done,
             _ => {
                 stats.fallbacks += 1;
