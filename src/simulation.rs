@@ -6,10 +6,14 @@
 //! the call and returns an error naming the time and the cause.
 //!
 //! With the shoulder locked, the muscles that do not reach the forearm form a subsystem of
-//! their own (`model::Part`): a call integrates the coupled part (the elbow and its
-//! muscles) and then the decoupled part over the same interval, each with its own steps
-//! and error control at the same tolerances. The decoupled part starts from the step
-//! proposal the coupled part started with, so a saved state still continues bit for bit.
+//! their own (`model::Part`): a call longer than the step proposal integrates the coupled
+//! part (the elbow and its muscles) and then the decoupled part over the same interval,
+//! each with its own steps and error control at the same tolerances (a shorter call takes
+//! one step of the whole state). The decoupled part starts from the step proposal the
+//! coupled part started with, so a saved state still continues bit for bit.
+//!
+//! Each part's right-hand side where a call ended is kept with the values it was computed
+//! from; the next call reuses it (first same as last) when it starts from the same values.
 
 use crate::model::{
     state, Arm26, Evaluation, Inputs, ModelError, Part, State, StepFailure, MUSCLE_NAMES, N_JOINTS,
@@ -63,6 +67,7 @@ pub struct Simulation {
 /// result is the same as evaluating it again (a cache that needs no invalidation).
 #[derive(Debug, Clone, Copy)]
 struct Fsal {
+    part: Part,
     x: State,
     inputs: Inputs,
     f: State,
@@ -289,7 +294,11 @@ impl Simulation {
         }
         let (x0, t0, h0) = (self.x, self.t, self.h);
         let (model, inputs, control) = (&self.model, &self.inputs, &self.control);
-        let split = model.splits();
+        // split only where the coupled part will take several steps: with one step per
+        // call (a communication step shorter than the step size) the decoupled part would
+        // take one step too, and evaluating its muscles in the stages of a step of the
+        // whole state costs less than a step of its own
+        let split = model.splits() && t_end - t0 > h0;
         let first = if split { Part::Coupled } else { Part::All };
         let (x, stats) = (&mut self.x, &mut self.stats);
         let [fsal_first, fsal_decoupled] = &mut self.fsal;
@@ -366,11 +375,13 @@ fn advance(
     cache: &mut Option<Fsal>,
 ) -> Outcome {
     let mut known = cache
-        .filter(|c| model.reads_same(part, &c.x, x) && same_inputs(&c.inputs, inputs))
+        .filter(|c| c.part == part && model.reads_same(part, &c.x, x))
+        .filter(|c| same_inputs(&c.inputs, inputs))
         .map(|c| c.f);
     let mut rhs = |y: &State, dy: &mut State| model.derivatives_of(part, y, inputs, dy);
     let out = solver::integrate_with(&mut rhs, x, t, t_end, h, control, stats, &mut known);
     *cache = known.map(|f| Fsal {
+        part,
         x: *x,
         inputs: *inputs,
         f,

@@ -77,9 +77,18 @@ fn the_two_parts_add_up_to_the_whole_right_hand_side() {
     assert!(decoupled_entries > 2000 * 3, "{decoupled_entries}");
 }
 
+/// Steps of at most 10 ms, so every 50 ms call is longer than the step proposal and splits.
+fn capped(control: Control) -> Control {
+    Control {
+        h_max: 0.01,
+        ..control
+    }
+}
+
 /// The reference flexion with the shoulder muscles stimulated too (they switch at 0.2 s
 /// and 0.6 s), stepped every 50 ms; returns the final state.
 fn run(control: Control) -> State {
+    let control = capped(control);
     let m = model(|_| ());
     let mut sim = Simulation::new(m, &reference::initial_conditions()).expect("sim");
     sim.set_control(control).expect("control");
@@ -98,6 +107,7 @@ fn run(control: Control) -> State {
 
 /// The same run as one integration of the whole state (no split).
 fn run_whole(control: Control) -> State {
+    let control = capped(control);
     let m = model(|_| ());
     let init = reference::initial_conditions();
     let mut x = m
@@ -184,12 +194,15 @@ fn the_split_run_is_as_accurate_as_one_integration_of_the_whole_state() {
 #[test]
 fn a_saved_split_run_continues_bit_for_bit() {
     let mut sim = Simulation::new(model(|_| ()), &reference::initial_conditions()).expect("sim");
+    sim.set_control(capped(Control::default()))
+        .expect("control");
     sim.set_stimulation(0, 0.3).expect("u");
     sim.step_to(0.15).expect("step");
     let saved: SavedState = sim.save();
     let mut a = sim.clone();
     a.step_to(0.4).expect("step");
     let mut b = Simulation::new(model(|_| ()), &reference::initial_conditions()).expect("sim");
+    b.set_control(capped(Control::default())).expect("control");
     b.restore(&saved).expect("restore");
     b.step_to(0.4).expect("step");
     assert_eq!(a.state(), b.state());
@@ -222,12 +235,13 @@ fn consecutive_calls_reuse_the_last_right_hand_side_bit_for_bit() {
         fresh.step_to(t + 1e-3).expect("step");
         assert_eq!(reuse.state(), fresh.state(), "t = {t}");
     }
-    // reused on every call but the first and the two after a stimulation switch
-    // (0.1 s and 0.2 s), in both parts
+    // a 1 ms call is one step of the whole state (no split): reused on every call but the
+    // first two (the first, longer than its tiny initial step proposal, is split) and the
+    // two after a stimulation switch (0.1 s and 0.2 s)
     let saved = fresh.stats().rhs - reuse.stats().rhs;
     assert_eq!(
         saved,
-        2 * (calls as u64 - 3),
+        calls as u64 - 4,
         "{:?} {:?}",
         reuse.stats(),
         fresh.stats()
