@@ -21,6 +21,9 @@ fn exported_signatures_match_the_official_fmi2_types() {
     c_build::build("tests/c/abi_types.c", &lib, &exe, SANITIZED);
     let out = Command::new(&exe)
         .env("ASAN_OPTIONS", "detect_leaks=1")
+        // the library under test first: cargo's LD_LIBRARY_PATH (target/release, which may
+        // hold an older libarm26.so) would otherwise take precedence over the rpath
+        .env("LD_LIBRARY_PATH", &lib)
         .output()
         .expect("run");
     assert!(
@@ -41,6 +44,7 @@ fn the_c_example_runs_the_reference_flexion_under_the_sanitizers() {
         .arg(&csv)
         .env("ASAN_OPTIONS", "detect_leaks=1:halt_on_error=1")
         .env("UBSAN_OPTIONS", "halt_on_error=1")
+        .env("LD_LIBRARY_PATH", &lib)
         .output()
         .expect("run");
     let stderr = String::from_utf8_lossy(&out.stderr);

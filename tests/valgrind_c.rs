@@ -45,9 +45,12 @@ fn require_valgrind() {
 }
 
 fn valgrind(args: &[&std::ffi::OsStr]) -> Output {
+    // the C program finds the library under test by its rpath; cargo's LD_LIBRARY_PATH
+    // (target/release, which may hold an older libarm26.so) would take precedence
     Command::new("valgrind")
         .args(VALGRIND_ARGS)
         .args(args)
+        .env_remove("LD_LIBRARY_PATH")
         .output()
         .expect("run valgrind")
 }
