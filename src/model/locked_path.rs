@@ -394,17 +394,8 @@ impl LockedPath {
         if set == [Slot::Cross, Slot::Cross] && order[0].0 * order[1].1 > order[1].0 * order[0].1 {
             return None;
         }
-        // envelope theorem: dl/dθ at fixed, body-fixed points (as `path::solve_with_slots`)
-        let mut jac = [[[0.0; 2]; N_JOINTS]; N_POINTS];
-        for i in 0..n {
-            jac[i] = pose.jacobian(bodies[i], pts[i]);
-        }
-        let mut dlength = [0.0; N_JOINTS];
-        for (j, dl) in dlength.iter_mut().enumerate() {
-            for i in 0..n - 1 {
-                *dl += dot(units[i], sub(jac[i + 1][j], jac[i][j]));
-            }
-        }
+        // envelope theorem, as `path::solve_with_slots` applies it
+        let dlength = path::envelope_derivative(pose, &bodies[..n], &pts[..n], &units[..n - 1]);
         Some((length, dlength))
     }
 }

@@ -28,7 +28,7 @@
 //!   against a 50-digit reference). With the shoulder locked, `Arm26::derivatives` takes
 //!   l_MTU and ∂l_MTU/∂θ from `locked_path` where its tabulated guess verifies.
 
-use super::params::{PathParams, N_ELLIPSES, N_JOINTS};
+use super::params::{Body, PathParams, N_ELLIPSES, N_JOINTS};
 use super::skeleton::{add, dot, norm, perp, scale, sub, Pose, Vec2};
 
 /// Number of points of a path (origin, two deflection points, insertion).
@@ -124,16 +124,8 @@ pub fn solve_with_slots(path: &PathParams, slot: &[Vec2; N_ELLIPSES], pose: &Pos
             [0.0, 0.0]
         };
     }
-    // envelope theorem: dl/dθ at fixed, body-fixed points
     let bodies = [path.origin.body, e[0].body, e[1].body, path.insertion.body];
-    let jac: [[Vec2; N_JOINTS]; N_POINTS] =
-        core::array::from_fn(|i| pose.jacobian(bodies[i], points[i]));
-    let mut dlength = [0.0; N_JOINTS];
-    for (j, dl) in dlength.iter_mut().enumerate() {
-        for k in 0..N_POINTS - 1 {
-            *dl += dot(units[k], sub(jac[k + 1][j], jac[k][j]));
-        }
-    }
+    let dlength = envelope_derivative(pose, &bodies, &points, &units);
     PathState {
         s,
         points,
@@ -141,6 +133,28 @@ pub fn solve_with_slots(path: &PathParams, slot: &[Vec2; N_ELLIPSES], pose: &Pos
         length,
         dlength,
     }
+}
+
+/// ∂l/∂θ_j of the polyline through `points` (fixed to `bodies`, with segment unit vectors
+/// `units`) by the envelope theorem: the derivative at fixed, body-fixed points [m/rad].
+#[inline]
+pub(crate) fn envelope_derivative(
+    pose: &Pose,
+    bodies: &[Body],
+    points: &[Vec2],
+    units: &[Vec2],
+) -> [f64; N_JOINTS] {
+    let mut jac = [[[0.0; 2]; N_JOINTS]; N_POINTS];
+    for (j, (b, p)) in jac.iter_mut().zip(bodies.iter().zip(points)) {
+        *j = pose.jacobian(*b, *p);
+    }
+    let mut dlength = [0.0; N_JOINTS];
+    for (j, dl) in dlength.iter_mut().enumerate() {
+        for k in 0..points.len() - 1 {
+            *dl += dot(units[k], sub(jac[k + 1][j], jac[k][j]));
+        }
+    }
+    dlength
 }
 
 /// Total length of the polyline a → c0 + s0 d0 → c1 + s1 d1 → b [m].
