@@ -85,33 +85,20 @@ pub fn integrate<const N: usize>(
             return Outcome::Underflow(hs);
         }
         steps += 1;
-        let stage = |ys: &mut [f64; N], w: &[(f64, &[f64; N])]| {
-            for i in 0..N {
-                let mut acc = 0.0;
-                for (a, k) in w {
-                    acc += a * k[i];
-                }
-                ys[i] = y[i] + hs * acc;
-            }
-        };
         let mut ok = true;
-        stage(&mut ys, &[(A21, &k1)]);
+        stage(&mut ys, y, hs, [A21], [&k1]);
         ok &= f.eval(&ys, &mut k2);
-        stage(&mut ys, &[(A31, &k1), (A32, &k2)]);
+        stage(&mut ys, y, hs, [A31, A32], [&k1, &k2]);
         ok &= ok && f.eval(&ys, &mut k3);
-        stage(&mut ys, &[(A41, &k1), (A42, &k2), (A43, &k3)]);
+        stage(&mut ys, y, hs, [A41, A42, A43], [&k1, &k2, &k3]);
         ok &= ok && f.eval(&ys, &mut k4);
-        stage(&mut ys, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
+        stage(&mut ys, y, hs, [A51, A52, A53, A54], [&k1, &k2, &k3, &k4]);
         ok &= ok && f.eval(&ys, &mut k5);
-        stage(
-            &mut ys,
-            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-        );
+        let (a6, k6_in) = ([A61, A62, A63, A64, A65], [&k1, &k2, &k3, &k4, &k5]);
+        stage(&mut ys, y, hs, a6, k6_in);
         ok &= ok && f.eval(&ys, &mut k6);
-        stage(
-            &mut y1,
-            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-        );
+        let (a7, k7_in) = ([A71, A73, A74, A75, A76], [&k1, &k3, &k4, &k5, &k6]);
+        stage(&mut y1, y, hs, a7, k7_in);
         ok &= ok && f.eval(&y1, &mut k7);
         stats.rhs += 6;
         if !ok {
@@ -182,5 +169,24 @@ pub fn integrate<const N: usize>(
             h_prop = hs / (1.0 / 0.2f64).min(fac11 / 0.9);
             reject = true;
         }
+    }
+}
+
+/// One stage point `ys = y + hs Σ_j a_j k_j`, the sum taken from 0 in the order of `a`. The
+/// number of terms is a constant, so the loop over the state is unrolled and vectorised.
+#[inline(always)]
+fn stage<const N: usize, const M: usize>(
+    ys: &mut [f64; N],
+    y: &[f64; N],
+    hs: f64,
+    a: [f64; M],
+    k: [&[f64; N]; M],
+) {
+    for i in 0..N {
+        let mut acc = 0.0;
+        for j in 0..M {
+            acc += a[j] * k[j][i];
+        }
+        ys[i] = y[i] + hs * acc;
     }
 }
