@@ -49,7 +49,7 @@
 use core::f64::consts::TAU;
 use std::sync::{Arc, OnceLock};
 
-use super::params::{ArmParams, Body, PathParams, SkeletonParams, N_ELLIPSES, N_JOINTS, N_MUSCLES};
+use super::params::{ArmParams, Body, PathParams, SkeletonParams, N_ELLIPSES, N_MUSCLES};
 use super::path::{self, PathState, N_POINTS};
 use super::skeleton::{add, dot, norm, perp, scale, sub, Pose, Vec2};
 
@@ -75,6 +75,8 @@ const CELL: f64 = TAU / CELLS as f64;
 const STRIDE: usize = 20;
 /// A table entry without a guess.
 const NO_GUESS: u8 = u8::MAX;
+/// The elbow's index among the joints.
+const ELBOW: usize = 1;
 
 /// The table entry of an active set.
 #[inline]
@@ -291,29 +293,31 @@ impl LockedPath {
         decode(self.entry(theta_e))
     }
 
-    /// l_MTU [m] and ∂l_MTU/∂θ [m/rad] at `pose` (elbow angle `theta_e` [rad]): the fast
-    /// path when the table's guess passes verification, else the general solver.
+    /// l_MTU [m] and ∂l_MTU/∂θ_e [m/rad] at `pose` (elbow angle `theta_e` [rad]): the fast
+    /// path when the table's guess passes verification, else the general solver. (With
+    /// the shoulder locked its column ∂l_MTU/∂θ_s is not needed: the shoulder does not
+    /// move, and its torque moves nothing.)
     #[inline]
-    pub(crate) fn length(&self, theta_e: f64, pose: &Pose) -> (f64, [f64; N_JOINTS]) {
+    pub(crate) fn length(&self, theta_e: f64, pose: &Pose) -> (f64, f64) {
         if let Some(r) = self.reduced_entry(self.entry(theta_e), pose) {
             return r;
         }
         let p = path::solve_with_slots(&self.path, &self.slot, pose);
-        (p.length, p.dlength)
+        (p.length, p.dlength[ELBOW])
     }
 
-    /// l_MTU [m] and ∂l_MTU/∂θ [m/rad] of the reduced polyline of active set `set` at
+    /// l_MTU [m] and ∂l_MTU/∂θ_e [m/rad] of the reduced polyline of active set `set` at
     /// `pose`, if `set` passes the KKT conditions there (so is the optimum); `None` if it
     /// fails them, or a segment has zero length, or anything is NaN.
     #[cfg(test)]
-    fn with_guess(&self, set: ActiveSet, pose: &Pose) -> Option<(f64, [f64; N_JOINTS])> {
+    fn with_guess(&self, set: ActiveSet, pose: &Pose) -> Option<(f64, f64)> {
         self.reduced_entry(encode(set), pose)
     }
 
     /// [`LockedPath::with_guess`] of a table entry (`None` for [`NO_GUESS`]), with a copy
     /// of the code per active set so that each has its point count and indices constant.
     #[inline]
-    fn reduced_entry(&self, entry: u8, pose: &Pose) -> Option<(f64, [f64; N_JOINTS])> {
+    fn reduced_entry(&self, entry: u8, pose: &Pose) -> Option<(f64, f64)> {
         match entry {
             0 => self.reduced::<0>(pose),
             1 => self.reduced::<1>(pose),
@@ -330,7 +334,7 @@ impl LockedPath {
 
     /// [`LockedPath::with_guess`] for the active set of table entry `E`.
     #[inline]
-    fn reduced<const E: u8>(&self, pose: &Pose) -> Option<(f64, [f64; N_JOINTS])> {
+    fn reduced<const E: u8>(&self, pose: &Pose) -> Option<(f64, f64)> {
         let set = decode(E)?;
         let cd = [self.slots[0].world(pose), self.slots[1].world(pose)];
         let mut pts = [[0.0; 2]; N_POINTS];
@@ -394,9 +398,9 @@ impl LockedPath {
         if set == [Slot::Cross, Slot::Cross] && order[0].0 * order[1].1 > order[1].0 * order[0].1 {
             return None;
         }
-        // envelope theorem, as `path::solve_with_slots` applies it
-        let dlength = path::envelope_derivative(pose, &bodies[..n], &pts[..n], &units[..n - 1]);
-        Some((length, dlength))
+        // envelope theorem, as `path::solve_with_slots` applies it (its elbow entry alone)
+        let (b, p, u) = (&bodies[..n], &pts[..n], &units[..n - 1]);
+        Some((length, path::joint_derivative(pose, b, p, u, ELBOW)))
     }
 }
 
@@ -511,6 +515,7 @@ fn fill(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::params::N_JOINTS;
     use crate::model::{state, Arm26, Inputs};
 
     /// The general solver's state at `pose`.
@@ -558,28 +563,21 @@ mod tests {
     }
 
     impl Tally {
-        /// Asserts that `fast` equals the general solver's `st` to 1e-14 relative or 1e-16
-        /// absolute, widened for ∂l_MTU/∂θ by the general solver's own error bound.
-        fn compare(
-            &mut self,
-            what: &str,
-            fast: (f64, [f64; N_JOINTS]),
-            st: &PathState,
-            bound: [f64; N_JOINTS],
-        ) {
+        /// Asserts that `fast` (l_MTU, ∂l_MTU/∂θ_e) equals the general solver's `st` to
+        /// 1e-14 relative or 1e-16 absolute, widened for ∂l_MTU/∂θ_e by the general
+        /// solver's own error bound.
+        fn compare(&mut self, what: &str, fast: (f64, f64), st: &PathState, bound: f64) {
             let tol = |y: f64| (1e-14 * y.abs()).max(1e-16);
             let dev = |x: f64, y: f64| (x - y).abs() / tol(y);
+            let d = st.dlength[ELBOW];
             let ok = (fast.0 - st.length).abs() <= tol(st.length)
-                && (0..N_JOINTS)
-                    .all(|j| (fast.1[j] - st.dlength[j]).abs() <= tol(st.dlength[j]) + bound[j]);
+                && (fast.1 - d).abs() <= tol(d) + bound;
             assert!(
                 ok,
-                "{what}: fast {fast:?}, general ({}, {:?}) ± {bound:?}",
-                st.length, st.dlength
+                "{what}: fast {fast:?}, general ({}, {d}) ± {bound}",
+                st.length
             );
-            let worst = dev(fast.0, st.length)
-                .max(dev(fast.1[0], st.dlength[0]))
-                .max(dev(fast.1[1], st.dlength[1]));
+            let worst = dev(fast.0, st.length).max(dev(fast.1, d));
             self.checked += 1;
             self.strict += usize::from(worst <= 1.0);
             self.worst = self.worst.max(worst);
@@ -620,7 +618,7 @@ mod tests {
     ) -> bool {
         let pose = pose_at(p, theta_e);
         let st = general(lp, &pose);
-        let bound = general_error(lp, &st, &pose);
+        let bound = general_error(lp, &st, &pose)[ELBOW];
         let what = format!("muscle {i} at θ_e = {theta_e:e}");
         tally[0].compare(&what, lp.length(theta_e, &pose), &st, bound);
         for e in ALL_SETS {
@@ -726,14 +724,10 @@ mod tests {
         let (l, dl) = lps[5]
             .with_guess(set, &pose)
             .expect("[High, Cross] is the optimum there");
-        let reference = (
-            0.310_963_510_886_755_18,
-            [0.032_833_275_540_945_6, 0.025_830_644_753_457_04],
-        );
+        // (the reference's ∂l_MTU/∂θ_s is 0.032_833_275_540_945_6 m/rad)
+        let reference = (0.310_963_510_886_755_18, 0.025_830_644_753_457_04);
         assert!((l - reference.0).abs() <= 2e-16, "{l}");
-        for j in 0..N_JOINTS {
-            assert!((dl[j] - reference.1[j]).abs() <= 1e-16, "{dl:?}");
-        }
+        assert!((dl - reference.1).abs() <= 1e-16, "{dl}");
     }
 
     /// A wrong guess fails verification, and the call falls back to the general solver,
@@ -761,7 +755,7 @@ mod tests {
                     if wrong.reduced_entry(e, &pose).is_none() {
                         assert_eq!(
                             fast,
-                            (st.length, st.dlength),
+                            (st.length, st.dlength[ELBOW]),
                             "muscle {i} at {theta}: {:?}",
                             decode(e)
                         );

@@ -424,8 +424,13 @@ impl Arm26 {
                 let (length, dlength) =
                     match (&self.fixed_path[i], fast.and_then(|f| f[i].as_ref()), &pose) {
                         (Some(p), _, _) => (p.length, p.dlength),
-                        // locked shoulder: a verified guess, else the general solver
-                        (None, Some(lp), Some(pose)) => lp.length(theta[1], pose),
+                        // locked shoulder: a verified guess, else the general solver;
+                        // ∂l_MTU/∂θ_s is not needed (ω_s = 0, and the shoulder torque
+                        // moves nothing)
+                        (None, Some(lp), Some(pose)) => {
+                            let (l, d_elbow) = lp.length(theta[1], pose);
+                            (l, [0.0, d_elbow])
+                        }
                         (None, None, Some(pose)) => {
                             let p = path::solve_with_slots(&mp.path, &self.slots[i], pose);
                             (p.length, p.dlength)

@@ -144,17 +144,27 @@ pub(crate) fn envelope_derivative(
     points: &[Vec2],
     units: &[Vec2],
 ) -> [f64; N_JOINTS] {
-    let mut jac = [[[0.0; 2]; N_JOINTS]; N_POINTS];
-    for (j, (b, p)) in jac.iter_mut().zip(bodies.iter().zip(points)) {
-        *j = pose.jacobian(*b, *p);
+    core::array::from_fn(|j| joint_derivative(pose, bodies, points, units, j))
+}
+
+/// Entry `j` of [`envelope_derivative`], alone (the same operations) [m/rad].
+#[inline]
+pub(crate) fn joint_derivative(
+    pose: &Pose,
+    bodies: &[Body],
+    points: &[Vec2],
+    units: &[Vec2],
+    j: usize,
+) -> f64 {
+    let mut jac = [[0.0; 2]; N_POINTS];
+    for (c, (b, p)) in jac.iter_mut().zip(bodies.iter().zip(points)) {
+        *c = pose.jacobian_column(*b, *p, j);
     }
-    let mut dlength = [0.0; N_JOINTS];
-    for (j, dl) in dlength.iter_mut().enumerate() {
-        for k in 0..points.len() - 1 {
-            *dl += dot(units[k], sub(jac[k + 1][j], jac[k][j]));
-        }
+    let mut dl = 0.0;
+    for k in 0..points.len() - 1 {
+        dl += dot(units[k], sub(jac[k + 1], jac[k]));
     }
-    dlength
+    dl
 }
 
 /// Total length of the polyline a → c0 + s0 d0 → c1 + s1 d1 → b [m].

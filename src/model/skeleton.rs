@@ -144,10 +144,19 @@ impl Pose {
     /// ∂x/∂θ_s and ∂x/∂θ_e of the world position `x` of a point fixed to `body` [m/rad].
     #[inline]
     pub fn jacobian(&self, body: Body, x: Vec2) -> [Vec2; N_JOINTS] {
-        match body {
-            Body::Thorax => [[0.0; 2]; 2],
-            Body::UpperArm => [perp(sub(x, self.shoulder)), [0.0; 2]],
-            Body::Forearm => [perp(sub(x, self.shoulder)), perp(sub(x, self.elbow))],
+        [
+            self.jacobian_column(body, x, 0),
+            self.jacobian_column(body, x, 1),
+        ]
+    }
+
+    /// Column `j` of [`Pose::jacobian`]: ∂x/∂θ_j of a point fixed to `body` [m/rad].
+    #[inline]
+    pub fn jacobian_column(&self, body: Body, x: Vec2, j: usize) -> Vec2 {
+        match (body, j) {
+            (Body::UpperArm, 0) | (Body::Forearm, 0) => perp(sub(x, self.shoulder)),
+            (Body::Forearm, _) => perp(sub(x, self.elbow)),
+            _ => [0.0; 2],
         }
     }
 }
