@@ -6,9 +6,10 @@
 //! straight through ([`Slot::Cross`]). [`LockedPath::new`] tabulates, for one muscle, the
 //! active set that `path::solve_with_slots` finds on a 0.5° grid of θ_e over one turn
 //! (θ_e is reduced mod 2π): sampled every 10°, and bisected down to single cells where the
-//! active set differs between samples. A cell where it changes, or where it is none of the
-//! three (a slot reflecting the path, both slots in the interior with a bend), holds no
-//! guess.
+//! active set differs between samples. A cell where it changes holds the sets at both its
+//! ends, the one at its start tried first (a set it passes through in between, where it
+//! changes twice in the cell, is not held); a cell where the set is none of the three (a
+//! slot reflecting the path, both slots in the interior with a bend) holds no guess.
 //!
 //! At a call, the cell's guess gives the reduced polyline: a bound slot's deflection point
 //! becomes a point fixed to the slot's body, a crossed slot is dropped (the straight
@@ -42,8 +43,8 @@
 //!   other side of the elbow, where the unit vector of the short segment carries the
 //!   rounding of its end points over its length. Next to the 12.5° change of
 //!   `Elbow_extensor` and `biart_extensor` the general solver is off by up to 2e-15 m/rad
-//!   in cells with a guess, and by 4e-12 m/rad at 12.31° (a cell without one), where the
-//!   reduced polyline agrees with a 50-digit reference to 4e-17.
+//!   away from the change, and by 4e-12 m/rad at 12.31° (in the cell of the change), where
+//!   the reduced polyline agrees with a 50-digit reference to 4e-17.
 //! - `Arm26::evaluate` keeps the general solver for every output.
 
 use core::f64::consts::TAU;
@@ -187,8 +188,11 @@ pub(crate) struct LockedPath {
     origin: Point,
     slots: [SlotLine; N_ELLIPSES],
     insertion: Point,
-    /// Encoded active set per cell of θ_e, or [`NO_GUESS`].
+    /// Encoded active set per cell of θ_e (at its start), or [`NO_GUESS`].
     table: [u8; CELLS],
+    /// The second guess of a cell where the active set changes (the set at its end), else
+    /// [`NO_GUESS`].
+    alt: [u8; CELLS],
 }
 
 impl LockedPath {
@@ -224,6 +228,7 @@ impl LockedPath {
             slots,
             insertion: Point::new(&pose, path.insertion.body, path.insertion.p),
             table: [NO_GUESS; CELLS],
+            alt: [NO_GUESS; CELLS],
         };
         // the class at the start of a cell: one of `hints` (the neighbours') if it passes
         // the verification there (then it is the optimum the general solver finds, so its
@@ -237,15 +242,15 @@ impl LockedPath {
             }
             lp.classify(&path::solve_with_slots(path, &slot, &pose), &pose)
         };
-        let mut table = [NO_GUESS; CELLS];
+        let mut tables = ([NO_GUESS; CELLS], [NO_GUESS; CELLS]);
         let mut prev = classify(0, [NO_GUESS; 2]);
         for lo in (0..CELLS).step_by(STRIDE) {
             let hi = (lo + STRIDE).min(CELLS);
             let next = classify(hi, [prev, NO_GUESS]);
-            fill(&mut table, lo, hi, prev, next, &classify);
+            fill(&mut tables, lo, hi, prev, next, &classify);
             prev = next;
         }
-        lp.table = table;
+        (lp.table, lp.alt) = tables;
         lp
     }
 
@@ -277,14 +282,30 @@ impl LockedPath {
     /// The table entry at elbow angle `theta_e` [rad].
     #[inline]
     fn entry(&self, theta_e: f64) -> u8 {
+        self.table
+            .get(self.cell(theta_e))
+            .copied()
+            .unwrap_or(NO_GUESS)
+    }
+
+    /// The second guess at elbow angle `theta_e` [rad] ([`NO_GUESS`] for most cells).
+    fn second_entry(&self, theta_e: f64) -> u8 {
+        self.alt
+            .get(self.cell(theta_e))
+            .copied()
+            .unwrap_or(NO_GUESS)
+    }
+
+    /// The table cell of elbow angle `theta_e` [rad].
+    #[inline]
+    fn cell(&self, theta_e: f64) -> usize {
         let t = theta_e * (1.0 / CELL);
         // floor (saturating; NaN gives 0, and then no verification passes)
         let mut k = t as i64;
         if k as f64 > t {
             k = k.saturating_sub(1);
         }
-        let cell = k.rem_euclid(CELLS as i64) as usize;
-        self.table.get(cell).copied().unwrap_or(NO_GUESS)
+        k.rem_euclid(CELLS as i64) as usize
     }
 
     /// The guessed active set at elbow angle `theta_e` [rad], if the table has one.
@@ -294,12 +315,22 @@ impl LockedPath {
     }
 
     /// l_MTU [m] and ∂l_MTU/∂θ_e [m/rad] at `pose` (elbow angle `theta_e` [rad]): the fast
-    /// path when the table's guess passes verification, else the general solver. (With
-    /// the shoulder locked its column ∂l_MTU/∂θ_s is not needed: the shoulder does not
-    /// move, and its torque moves nothing.)
+    /// path when one of the table's guesses passes verification, else the general solver.
+    /// (With the shoulder locked its column ∂l_MTU/∂θ_s is not needed: the shoulder does
+    /// not move, and its torque moves nothing.)
     #[inline]
     pub(crate) fn length(&self, theta_e: f64, pose: &Pose) -> (f64, f64) {
-        if let Some(r) = self.reduced_entry(self.entry(theta_e), pose) {
+        match self.reduced_entry(self.entry(theta_e), pose) {
+            Some(r) => r,
+            None => self.second_guess(theta_e, pose),
+        }
+    }
+
+    /// [`LockedPath::length`] where the first guess failed: the second guess, else the
+    /// general solver. Out of line, so that the first guess's code stays inlined.
+    #[inline(never)]
+    fn second_guess(&self, theta_e: f64, pose: &Pose) -> (f64, f64) {
+        if let Some(r) = self.reduced_entry(self.second_entry(theta_e), pose) {
             return r;
         }
         let p = path::solve_with_slots(&self.path, &self.slot, pose);
@@ -490,10 +521,11 @@ impl core::fmt::Debug for LockedPaths {
     }
 }
 
-/// Fills `table[lo..hi]` from the classes `a` at cell `lo` and `b` at cell `hi`: the class
-/// where they agree, else by bisection down to the cells where it changes (no guess).
+/// Fills `tables.0[lo..hi]` from the classes `a` at cell `lo` and `b` at cell `hi`: the
+/// class where they agree, else by bisection down to the cells where it changes, which
+/// get the classes at both their ends (the second in `tables.1`).
 fn fill(
-    table: &mut [u8; CELLS],
+    tables: &mut ([u8; CELLS], [u8; CELLS]),
     lo: usize,
     hi: usize,
     a: u8,
@@ -501,14 +533,15 @@ fn fill(
     classify: &impl Fn(usize, [u8; 2]) -> u8,
 ) {
     if a == b {
-        table[lo..hi].fill(a);
+        tables.0[lo..hi].fill(a);
     } else if hi - lo <= 1 {
-        table[lo..hi].fill(NO_GUESS);
+        tables.0[lo..hi].fill(a);
+        tables.1[lo..hi].fill(b);
     } else {
         let mid = (lo + hi) / 2;
         let m = classify(mid, [a, b]);
-        fill(table, lo, mid, a, m, classify);
-        fill(table, mid, hi, m, b, classify);
+        fill(tables, lo, mid, a, m, classify);
+        fill(tables, mid, hi, m, b, classify);
     }
 }
 
@@ -738,6 +771,7 @@ mod tests {
         const N: usize = 20_000;
         for (i, lp) in lps.iter().enumerate() {
             let mut wrong = lp.clone();
+            wrong.alt.fill(NO_GUESS);
             let (mut tried, mut caught) = (0, 0);
             for k in 0..N {
                 let theta = k as f64 * TAU / N as f64;
@@ -771,8 +805,9 @@ mod tests {
     }
 
     /// The plant builds fast paths, on its first right-hand side, for exactly the four
-    /// muscles that reach the forearm, and they are taken on ≥ 95 % of the reference
-    /// flexion's range θ_e ∈ [55°, 95°] (and on over half the turn, see above).
+    /// muscles that reach the forearm; on the reference flexion's range θ_e ∈ [55°, 95°]
+    /// the first guess is taken at ≥ 95 % of the angles and one of the two at ≥ 99.5 %
+    /// (and on over half the turn, see above).
     #[test]
     fn fast_path_is_taken_on_the_reference_flexion() {
         let model = Arm26::new(ArmParams::default()).expect("model");
@@ -793,18 +828,28 @@ mod tests {
         const N: usize = 40_000;
         for (i, lp) in fast.iter().enumerate() {
             let Some(lp) = lp else { continue };
-            let taken = (0..=N)
-                .filter(|&k| {
-                    let theta = (55.0 + 40.0 * k as f64 / N as f64).to_radians();
-                    lp.reduced_entry(lp.entry(theta), &pose_at(p, theta))
-                        .is_some()
-                })
-                .count();
+            let (mut first, mut either) = (0, 0);
+            for k in 0..=N {
+                let theta = (55.0 + 40.0 * k as f64 / N as f64).to_radians();
+                let pose = pose_at(p, theta);
+                let ok = [lp.entry(theta), lp.second_entry(theta)]
+                    .map(|e| lp.reduced_entry(e, &pose).is_some());
+                first += usize::from(ok[0]);
+                either += usize::from(ok[0] || ok[1]);
+            }
             println!(
-                "muscle {i}: fast path at {taken} of {} angles in 55°–95°",
+                "muscle {i}: first guess taken at {first}, either at {either} of {} angles \
+                 in 55°–95°",
                 N + 1
             );
-            assert!(taken as f64 >= 0.95 * (N + 1) as f64, "muscle {i}: {taken}");
+            assert!(first as f64 >= 0.95 * (N + 1) as f64, "muscle {i}: {first}");
+            // the second guess covers the cells where the active set changes once; in a cell
+            // where it changes twice (biart_extensor's 67.0°–67.5°: [High, Cross] to
+            // [Cross, Cross] to [Low, Cross]) the middle keeps the general solver
+            assert!(
+                either as f64 >= 0.995 * (N + 1) as f64 && either >= first,
+                "muscle {i}: {either}"
+            );
         }
     }
 
