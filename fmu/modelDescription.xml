@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{02138f4a-1971-ebcb-124a-553aeb1dddd2}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{ff59a46d-048a-a845-ccd2-2090625440a4}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Arm26" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="s">
@@ -54,7 +54,7 @@
     <Category name="logStatusFatal" description="fatal: a caught panic; the instance is unusable" />
     <Category name="logCalls" description="debug: every call with its arguments" />
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.001" />
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.00001" stepSize="0.001" />
   <ModelVariables>
     <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
       <Real unit="s" />
@@ -528,7 +528,7 @@
       <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="5011" description="relative tolerance of the integrator (absolute: 1e-3 of it); reads back the tolerance in use: fmi2SetupExperiment&apos;s, clamped into this range with a warning, unless set later" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.000000000001" max="0.01" start="0.000001" />
+      <Real min="0.000000000001" max="0.01" start="0.00001" />
     </ScalarVariable>
     <ScalarVariable name="gravity_acceleration" valueReference="5016" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="9.80665" />

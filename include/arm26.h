@@ -11,7 +11,7 @@
 #include "fmi2Functions.h"
 
 /* GUID of this build's modelDescription.xml: pass it to fmi2Instantiate. */
-#define ARM26_GUID "{02138f4a-1971-ebcb-124a-553aeb1dddd2}"
+#define ARM26_GUID "{ff59a46d-048a-a845-ccd2-2090625440a4}"
 
 
 /**

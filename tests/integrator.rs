@@ -30,11 +30,13 @@ fn run(sim: &mut Simulation, dt: f64, schedule: impl Fn(f64) -> [f64; N_MUSCLES]
     out
 }
 
+/// The default control 1e5 times tighter.
 fn tight() -> Control {
+    let d = Control::default();
     Control {
-        rtol: 1e-11,
-        atol: 1e-14,
-        ..Control::default()
+        rtol: d.rtol * 1e-5,
+        atol: d.atol * 1e-5,
+        ..d
     }
 }
 

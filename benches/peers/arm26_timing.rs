@@ -16,7 +16,8 @@
 //! - `--tight`: tolerance of the reference run of each path (default 1e-12); a run at ten
 //!   times it is compared with it to show how accurate that reference is.
 //! - `--repeats`: timed runs per setting, the median is reported (default 21).
-//! - `--methods`: native integrators to time, of auto (the default: Dopri5, falling back
+//! - `--methods`: native integrators to time, of auto (the default: the explicit pair by
+//!   tolerance, Bogacki–Shampine from 1e-6 up, Dormand–Prince below, falling back
 //!   to Rosenbrock), explicit, implicit; the FMU always uses auto.
 //! - `--fmu`: `Arm26.fmu` to time through `arm26::master` (left out without it).
 
@@ -183,8 +184,8 @@ struct Vrs {
 
 fn method_name(m: Method) -> &'static str {
     match m {
-        Method::Auto => "Dopri5, Rosenbrock fallback",
-        Method::Explicit => "Dopri5 only",
+        Method::Auto => "explicit pair by tolerance, Rosenbrock fallback",
+        Method::Explicit => "explicit pair only",
         Method::Implicit => "Rosenbrock 2(3) only",
     }
 }

@@ -13,7 +13,7 @@ import time
 
 MODEL = {
     "native": "ours: Haeufle 2014 MTU (CE, PEE, SEE, SDE), Hatze activation, via-ellipse slots; "
-              "Dopri5 (Rosenbrock fallback), 16 states",
+              "BS3 / Dopri5 by tolerance (Rosenbrock fallback), 16 states",
     "fmu-rust-master": "same plant through Arm26.fmu, arm26::master importer, fmi2DoStep per grid step",
     "FMU2Slave loop": "same FMU, fmpy FMU2Slave: one instance, fmi2Reset per run, Python loop",
     "simulate_fmu": "same FMU, fmpy simulate_fmu per run (load, instantiate, free)",

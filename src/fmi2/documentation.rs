@@ -83,7 +83,8 @@ contact force F<sub>c</sub> = F<sub>MTU</sub> (&ecirc;<sub>A</sub> + &ecirc;<sub
 <li>Skeleton: M(&theta;) &theta;&#776; + C(&theta;,&theta;&#775;) + G(&theta;) = &Sigma; F<sub>MTU</sub> r + &tau;<sub>ext</sub> &minus; b &theta;&#775;,
 with the shoulder optionally locked. Joint constraint force on the distal segment:
 F<sub>J</sub> = m a<sub>CoM</sub> &minus; m g &minus; &Sigma; F<sub>muscles on the segment</sub> (+ F<sub>J,elbow</sub> for the upper arm).</li>
-<li>Integration: Dopri5 (rtol = parameter <code>tolerance</code>, atol = 1e-3 &middot; rtol), falling back to a
+<li>Integration: an explicit Runge&ndash;Kutta pair (rtol = parameter <code>tolerance</code>, atol = 1e-3 &middot; rtol):
+Bogacki&ndash;Shampine 3(2) for rtol &ge; 1e-6, Dormand&ndash;Prince 5(4) below; falling back to a
 Rosenbrock 2(3) method where it detects stiffness; inputs are held constant over each step.</li>
 </ul>
 

@@ -1,11 +1,19 @@
-//! Integrators for the plant: an explicit Dormand–Prince 5(4) for the normal, mildly stiff
-//! movement, and a linearly implicit Rosenbrock 2(3) (ode23s) to fall back on where the
-//! explicit method detects stiffness or cannot advance. Both work on fixed-size arrays and
-//! allocate nothing per step; both integrate an autonomous system over an interval on which
-//! the inputs are held, so a jump of an input at an interval boundary is met exactly.
+//! Integrators for the plant: an explicit embedded pair for the normal, mildly stiff
+//! movement (Bogacki–Shampine 3(2) at the default and looser tolerances, Dormand–Prince
+//! 5(4) at tight ones: [`LOW_ORDER_FROM`]), and a linearly implicit Rosenbrock 2(3)
+//! (ode23s) to fall back on where the explicit pair detects stiffness or cannot advance.
+//! All work on fixed-size arrays and allocate nothing per step; all integrate an autonomous
+//! system over an interval on which the inputs are held, so a jump of an input at an
+//! interval boundary is met exactly.
 
+pub mod bs3;
 pub mod dopri5;
+pub mod explicit;
 pub mod rosenbrock;
+
+/// The explicit pair by tolerance: Bogacki–Shampine 3(2) at a relative tolerance of at
+/// least this, Dormand–Prince 5(4) below (measured on the reference flexion, `bs3.rs`).
+pub const LOW_ORDER_FROM: f64 = 1e-6;
 
 /// A right-hand side ẏ = f(y); returns false when `y` is unphysical or the result is not
 /// finite, so the integrator retries with a smaller step.
@@ -23,11 +31,11 @@ impl<const N: usize, F: FnMut(&[f64; N], &mut [f64; N]) -> bool> Rhs<N> for F {
 /// Which integrator to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// Dopri5, falling back to Rosenbrock for the rest of an interval where Dopri5 detects
-    /// stiffness or fails.
+    /// The explicit pair, falling back to Rosenbrock for the rest of an interval where it
+    /// detects stiffness or fails.
     #[default]
     Auto,
-    /// Dopri5 only.
+    /// The explicit pair only (Bogacki–Shampine or Dormand–Prince by tolerance).
     Explicit,
     /// Rosenbrock 2(3) only.
     Implicit,
@@ -36,7 +44,7 @@ pub enum Method {
 /// Error control and limits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Control {
-    /// Relative tolerance [–] (the paper: 1e-5 with ode15s).
+    /// Relative tolerance [–] (default 1e-5, as the paper's ode15s).
     pub rtol: f64,
     /// Absolute tolerance, in the units of each state [rad, rad/s, m, –].
     pub atol: f64,
@@ -53,8 +61,8 @@ pub struct Control {
 impl Default for Control {
     fn default() -> Self {
         Self {
-            rtol: 1e-6,
-            atol: 1e-9,
+            rtol: 1e-5,
+            atol: 1e-8,
             h_max: f64::INFINITY,
             h_min: 1e-14,
             max_steps: 20_000,
@@ -125,13 +133,20 @@ pub fn integrate_with<const N: usize>(
     if !(*h > 0.0) || !h.is_finite() {
         *h = initial_step(t_end - *t, ctl);
     }
+    let explicit = |f: &mut _, y: &mut _, t: &mut _, h: &mut _, stats: &mut _, fsal: &mut _| {
+        if ctl.rtol >= LOW_ORDER_FROM {
+            explicit::integrate::<N, bs3::Bs3<N>>(f, y, t, t_end, h, ctl, stats, fsal)
+        } else {
+            explicit::integrate::<N, dopri5::Dopri5<N>>(f, y, t, t_end, h, ctl, stats, fsal)
+        }
+    };
     match ctl.method {
-        Method::Explicit => dopri5::integrate(f, y, t, t_end, h, ctl, stats, fsal),
+        Method::Explicit => explicit(f, y, t, h, stats, fsal),
         Method::Implicit => {
             *fsal = None;
             rosenbrock::integrate(f, y, t, t_end, h, ctl, stats)
         }
-        Method::Auto => match dopri5::integrate(f, y, t, t_end, h, ctl, stats, fsal) {
+        Method::Auto => match explicit(f, y, t, h, stats, fsal) {
             Outcome::Done => Outcome::Done,
             _ => {
                 stats.fallbacks += 1;
@@ -162,46 +177,65 @@ mod tests {
         true
     }
 
+    /// The default control (Bogacki–Shampine) and a tight one (Dormand–Prince).
+    fn both_pairs() -> [Control; 2] {
+        let tight = Control {
+            rtol: 1e-8,
+            atol: 1e-11,
+            ..Control::default()
+        };
+        assert!(Control::default().rtol >= LOW_ORDER_FROM && tight.rtol < LOW_ORDER_FROM);
+        [Control::default(), tight]
+    }
+
     #[test]
     fn auto_falls_back_to_rosenbrock_on_a_stiff_system() {
-        let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
-        let mut stats = Stats::default();
-        let ctl = Control::default();
-        let out = integrate(&mut stiff, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
-        assert_eq!(out, Outcome::Done);
-        assert_eq!(t, 1.0);
-        assert_eq!(stats.fallbacks, 1, "{stats:?}");
-        assert!(
-            stats.steps < 5_000,
-            "stiff system took {} steps",
-            stats.steps
-        );
-        assert!((y[1] - (-1f64).exp()).abs() < 1e-6, "y2 = {}", y[1]);
-        assert!(y[0].abs() < 1e-6);
+        for ctl in both_pairs() {
+            let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
+            let mut stats = Stats::default();
+            let out = integrate(&mut stiff, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
+            assert_eq!(out, Outcome::Done);
+            assert_eq!(t, 1.0);
+            assert_eq!(stats.fallbacks, 1, "{stats:?}");
+            assert!(
+                stats.steps < 5_000,
+                "stiff system took {} steps at {}",
+                stats.steps,
+                ctl.rtol
+            );
+            let bound = 10.0 * ctl.rtol;
+            assert!((y[1] - (-1f64).exp()).abs() < bound, "y2 = {}", y[1]);
+            assert!(y[0].abs() < bound);
+        }
     }
 
     #[test]
     fn explicit_alone_reports_stiffness() {
-        let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
-        let mut stats = Stats::default();
-        let ctl = Control {
-            method: Method::Explicit,
-            ..Control::default()
-        };
-        let out = integrate(&mut stiff, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
-        assert_eq!(out, Outcome::Stiff);
-        assert!(t > 0.0 && t < 1.0 && y.iter().all(|v| v.is_finite()));
+        for ctl in both_pairs() {
+            let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
+            let mut stats = Stats::default();
+            let ctl = Control {
+                method: Method::Explicit,
+                ..ctl
+            };
+            let out = integrate(&mut stiff, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
+            assert_eq!(out, Outcome::Stiff, "{}", ctl.rtol);
+            assert!(t > 0.0 && t < 1.0 && y.iter().all(|v| v.is_finite()));
+        }
     }
 
     #[test]
     fn both_methods_hit_the_end_time_exactly() {
-        for method in [Method::Explicit, Method::Implicit] {
+        let [normal, tight] = both_pairs();
+        let cases = [
+            (Method::Explicit, normal),
+            (Method::Explicit, tight),
+            (Method::Implicit, normal),
+        ];
+        for (method, ctl) in cases {
             let (mut y, mut t, mut h) = ([1.0, 1.0], 0.0, 0.0);
             let mut stats = Stats::default();
-            let ctl = Control {
-                method,
-                ..Control::default()
-            };
+            let ctl = Control { method, ..ctl };
             let mut decay = |y: &[f64; 2], dy: &mut [f64; 2]| {
                 dy[0] = -2.0 * y[0];
                 dy[1] = y[0];
@@ -210,8 +244,9 @@ mod tests {
             let out = integrate(&mut decay, &mut y, &mut t, 0.3, &mut h, &ctl, &mut stats);
             assert_eq!((out, t), (Outcome::Done, 0.3), "{method:?}");
             assert!(
-                (y[0] - (-0.6f64).exp()).abs() < 1e-6,
-                "{method:?}: {}",
+                (y[0] - (-0.6f64).exp()).abs() < 10.0 * ctl.rtol,
+                "{method:?} at {}: {}",
+                ctl.rtol,
                 y[0]
             );
         }
@@ -224,18 +259,20 @@ mod tests {
             dy[0] = -y[0];
             y[0] >= 0.5
         };
-        let (mut y, mut t, mut h) = ([1.0], 0.0, 0.0);
-        let mut stats = Stats::default();
-        let ctl = Control {
-            method: Method::Explicit,
-            ..Control::default()
-        };
-        let out = integrate(&mut refuse, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
-        assert!(matches!(out, Outcome::Underflow(_)), "{out:?}");
-        assert!(
-            y[0] >= 0.5 && (t - 2f64.ln()).abs() < 1e-6,
-            "stopped at t = {t}, y = {}",
-            y[0]
-        );
+        for ctl in both_pairs() {
+            let (mut y, mut t, mut h) = ([1.0], 0.0, 0.0);
+            let mut stats = Stats::default();
+            let ctl = Control {
+                method: Method::Explicit,
+                ..ctl
+            };
+            let out = integrate(&mut refuse, &mut y, &mut t, 1.0, &mut h, &ctl, &mut stats);
+            assert!(matches!(out, Outcome::Underflow(_)), "{out:?}");
+            assert!(
+                y[0] >= 0.5 && (t - 2f64.ln()).abs() < 10.0 * ctl.rtol,
+                "stopped at t = {t}, y = {}",
+                y[0]
+            );
+        }
     }
 }

@@ -6,11 +6,11 @@
 use super::{Control, Outcome, Rhs, Stats};
 
 /// The method is of order 2 and its error estimate optimistic on this plant: it runs at
-/// this fraction of the requested tolerances so that its global error matches Dopri5's
-/// (measured on the stiff corners in `tests/integrator.rs`).
-const TIGHTER: f64 = 0.02;
+/// this fraction of the requested tolerances so that its global error matches the explicit
+/// pair's at the default tolerance (measured on the stiff corners in `tests/integrator.rs`).
+const TIGHTER: f64 = 0.002;
 
-/// Advances `y` from `*t` toward `t_end`. Same contract as [`super::dopri5::integrate`].
+/// Advances `y` from `*t` toward `t_end`. Same contract as [`super::explicit::integrate`].
 pub fn integrate<const N: usize>(
     f: &mut impl Rhs<N>,
     y: &mut [f64; N],
