@@ -3,9 +3,22 @@
 //! with β = 0.04, and Hairer's stiffness test (h ρ, ρ = ‖f(y₁) − f(ỹ)‖ / ‖y₁ − ỹ‖ for a
 //! point ỹ near y₁ at the same time, above a pair's threshold just inside its stability
 //! boundary on the negative real axis, on 15 tests; every 10th step, and every step while
-//! suspicious). Allocation-free; the pairs are `dopri5.rs` and `bs3.rs`.
+//! suspicious), counted only for ρ above [`STIFF_RATE`]. Allocation-free; the pairs are
+//! `dopri5.rs` and `bs3.rs`.
+//!
+//! Departure from Hairer's test: the rate bound. Without it, the third-order pair, which
+//! sits at its stability boundary through the stiff part of the reference flexion, handed
+//! that part to the Rosenbrock fallback at ten times the cost.
 
 use super::{Control, Outcome, Rhs, Stats};
+
+/// The stiffness test counts only where ρ is above this [1/s]. Held at its stability
+/// boundary an explicit pair is still cheaper than the Rosenbrock fallback (a Jacobian of
+/// N + 1 evaluations and two stages per step) unless its steps are much shorter than the
+/// fallback's: the reference flexion's antagonist fibres relax at up to 1600 /s, which
+/// holds the pair at about 2 ms steps, where Rosenbrock would take steps of the same order
+/// at seven times the evaluations per step.
+const STIFF_RATE: f64 = 1e4;
 
 /// An embedded explicit Runge–Kutta pair whose last stage is f at the new point (first
 /// same as last), with its stage storage.
@@ -140,7 +153,15 @@ pub fn integrate<const N: usize, P: Pair<N>>(
             stats.steps += 1;
             // stiffness detection (Hairer): every 10th step or while suspicious
             if stats.steps % 10 == 0 || iasti > 0 {
-                if pair.stiffness(f, &k1, &y1, &k_end, hs, stats) > P::STIFF {
+                // a step this long counts as not stiff without the test (and the evaluation
+                // it may cost): h ρ above STIFF_RATE hs would be beyond the pair's stability
+                // boundary, which accepted steps pass only while the mode is negligible
+                let h_rho = if hs * STIFF_RATE < P::STIFF {
+                    pair.stiffness(f, &k1, &y1, &k_end, hs, stats)
+                } else {
+                    0.0
+                };
+                if h_rho > P::STIFF && h_rho > STIFF_RATE * hs {
                     nonsti = 0;
                     iasti += 1;
                 } else {
