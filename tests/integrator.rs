@@ -68,6 +68,37 @@ fn reference_flexion_within_1e_5_rad_of_a_1e5_times_tighter_run() {
     );
 }
 
+/// The reference flexion in one call per phase (the benchmark's setting): the explicit
+/// pair, held at its stability boundary through the stiff part, must not hand that part to
+/// the Rosenbrock fallback, which costs about ten times as much there; and it stays as
+/// accurate as on the 10 ms grid.
+#[test]
+fn the_reference_flexion_in_one_call_per_phase_needs_no_fallback() {
+    let phases = |sim: &mut Simulation| {
+        let ends = [
+            reference::SWITCH_TIMES[0],
+            reference::SWITCH_TIMES[1],
+            reference::SWITCH_TIMES[2],
+            reference::DURATION,
+        ];
+        for (k, t) in ends.iter().enumerate() {
+            for (i, u) in reference::PHASES[k].iter().enumerate() {
+                sim.set_stimulation(i, *u).expect("stimulation");
+            }
+            sim.step_to(*t).expect("step");
+        }
+        sim.elbow_angle()
+    };
+    let mut coarse = start(ArmParams::default(), Control::default());
+    let mut fine = start(ArmParams::default(), tight());
+    let (a, b) = (phases(&mut coarse), phases(&mut fine));
+    eprintln!("one call per phase: {:?}", coarse.stats());
+    assert_eq!(coarse.stats().fallbacks, 0, "{:?}", coarse.stats());
+    assert!((a - b).abs() <= 1e-5, "elbow error {:e} rad", (a - b).abs());
+    // the explicit pair's cost: well under two thousand evaluations for the second
+    assert!(coarse.stats().rhs < 2000, "{:?}", coarse.stats());
+}
+
 #[test]
 fn the_schedule_holds_its_start_and_end_postures() {
     let model = Arm26::new(ArmParams::default()).expect("model");
