@@ -235,6 +235,7 @@ impl Mtu {
     /// Solves the force balance for l̇_CE and returns every element force (spec §1.4–1.6).
     ///
     /// `l_mtu` [m], `dl_mtu` = l̇_MTU [m/s], `l_ce` [m], `q` = activity [–] (≥ q0 > 0).
+    #[inline(always)]
     pub fn evaluate(&self, l_mtu: f64, dl_mtu: f64, l_ce: f64, q: f64) -> MtuForces {
         let p = &self.params;
         let fast = &self.fast;
