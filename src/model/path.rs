@@ -148,7 +148,7 @@ pub(crate) fn envelope_derivative(
 }
 
 /// Entry `j` of [`envelope_derivative`], alone (the same operations) [m/rad].
-#[inline]
+#[inline(always)]
 pub(crate) fn joint_derivative(
     pose: &Pose,
     bodies: &[Body],
