@@ -3,8 +3,8 @@
 //! Target (issue 2): the 1 s movement in ≤ 0.5 ms median on one core (≥ 2000× real time).
 //!
 //! Run: `cargo bench --bench plant`. The RHS count is printed with the figures; the time
-//! is almost all right-hand sides (a profile: path solves, MTU force balances, skeleton),
-//! the integrator's own arithmetic a few per cent.
+//! is mostly right-hand sides (a profile: path solves, MTU force balances, skeleton),
+//! the integrator's own arithmetic about a tenth with the third-order pair's shorter steps.
 
 use arm26::model::{state, Arm26, ArmParams, Inputs};
 use arm26::reference;
