@@ -156,6 +156,14 @@ fn the_same_experiment_through_the_fmu_and_through_simulation_agrees() {
         stimulation: open.u0,
     };
     let mut sim = arm26::simulation::Simulation::new(model, &init).expect("sim");
+    // the tolerance the experiments ask of the FMU, as the FMU maps it (atol = 1e-3 rtol)
+    let rtol = cosim::EXPERIMENT_TOLERANCE;
+    sim.set_control(arm26::solver::Control {
+        rtol,
+        atol: 1e-3 * rtol,
+        ..Default::default()
+    })
+    .expect("control");
     sim.set_extra_inertia(1, p.robot_inertia)
         .expect("robot inertia");
     sim.set_extra_damping(1, p.robot_damping)

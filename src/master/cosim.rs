@@ -208,6 +208,13 @@ pub fn communication_points(duration: f64, dt: f64, events: &[f64]) -> Vec<f64> 
     pts
 }
 
+/// The relative tolerance the experiments ask of the FMU (fmi2SetupExperiment): tighter
+/// than its default 1e-5, so that the tables are converged to the digits they print (at
+/// 1e-7 every criterion of `arm26 reproduce` equals a 1e-9 run's; at the default, the
+/// third-order pair's errors at 1 ms steps, up to 6.5e-5 rad in the closed-loop pulse
+/// runs, move the third decimal of a dysmetria).
+pub const EXPERIMENT_TOLERANCE: f64 = 1e-7;
+
 /// Runs one experiment through a fresh instance of `fmu`.
 pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
     if !(spec.dt > 0.0 && spec.duration > 0.0) {
@@ -218,7 +225,7 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
     }
     let v = Vrs::new(fmu)?;
     let mut inst = fmu.instantiate(&spec.name, false, false)?;
-    inst.setup_experiment(None, 0.0, Some(spec.duration))?;
+    inst.setup_experiment(Some(EXPERIMENT_TOLERANCE), 0.0, Some(spec.duration))?;
     let muscles = spec.torque_drive.is_none();
     inst.set_boolean(&[v.muscles_active], &[muscles])?;
     inst.set_real(&[v.initial_angle], &[spec.start_angle])?;
