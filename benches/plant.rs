@@ -19,18 +19,7 @@ fn start() -> Simulation {
 
 /// The reference flexion with input switches at the phase boundaries only.
 fn flexion(sim: &mut Simulation) {
-    let ends = [
-        reference::SWITCH_TIMES[0],
-        reference::SWITCH_TIMES[1],
-        reference::SWITCH_TIMES[2],
-        reference::DURATION,
-    ];
-    for (k, t) in ends.iter().enumerate() {
-        for (i, u) in reference::PHASES[k].iter().enumerate() {
-            let _ = sim.set_stimulation(i, *u);
-        }
-        sim.step_to(*t).expect("step");
-    }
+    reference::run_by_phase(sim).expect("reference flexion");
 }
 
 /// The reference flexion with a 1 ms communication step (inputs re-set every step).

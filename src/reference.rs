@@ -15,8 +15,8 @@
 //! 60° and 90° (to 1e-9 N m, a test) given the other stimulations; the values are chosen
 //! by hand (not the paper's optimised ones) so that the arm moves about 30°.
 
-use crate::model::{N_JOINTS, N_MUSCLES};
-use crate::simulation::InitialConditions;
+use crate::model::{ModelError, N_JOINTS, N_MUSCLES};
+use crate::simulation::{InitialConditions, Simulation};
 
 /// Switching times of the stimulation [s].
 pub const SWITCH_TIMES: [f64; 3] = [0.1, 0.2, 0.7];
@@ -55,4 +55,17 @@ pub fn initial_conditions() -> InitialConditions {
         velocities: [0.0; N_JOINTS],
         stimulation: PHASES[0],
     }
+}
+
+/// Runs the reference flexion on `sim` to [`DURATION`] in one call per phase, the
+/// stimulation set only at the phase boundaries (the plant benchmark's setting).
+pub fn run_by_phase(sim: &mut Simulation) -> Result<(), ModelError> {
+    let ends = [SWITCH_TIMES[0], SWITCH_TIMES[1], SWITCH_TIMES[2], DURATION];
+    for (phase, t) in PHASES.iter().zip(ends) {
+        for (i, u) in phase.iter().enumerate() {
+            sim.set_stimulation(i, *u)?;
+        }
+        sim.step_to(t)?;
+    }
+    Ok(())
 }

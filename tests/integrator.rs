@@ -75,18 +75,7 @@ fn reference_flexion_within_1e_5_rad_of_a_1e5_times_tighter_run() {
 #[test]
 fn the_reference_flexion_in_one_call_per_phase_needs_no_fallback() {
     let phases = |sim: &mut Simulation| {
-        let ends = [
-            reference::SWITCH_TIMES[0],
-            reference::SWITCH_TIMES[1],
-            reference::SWITCH_TIMES[2],
-            reference::DURATION,
-        ];
-        for (k, t) in ends.iter().enumerate() {
-            for (i, u) in reference::PHASES[k].iter().enumerate() {
-                sim.set_stimulation(i, *u).expect("stimulation");
-            }
-            sim.step_to(*t).expect("step");
-        }
+        reference::run_by_phase(sim).expect("reference flexion");
         sim.elbow_angle()
     };
     let mut coarse = start(ArmParams::default(), Control::default());

@@ -10,7 +10,7 @@
 //! 2.4e-6 rad in 1336; with a 1 ms communication step 3109 RHS against 6004. Below an
 //! error of about 1e-6 rad Dopri5's order wins (`super::LOW_ORDER_FROM`).
 
-use super::explicit::{stage, stiffness_ratio, Pair};
+use super::explicit::{stage, stiffness_ratio, Pair, Stages};
 use super::{Rhs, Stats};
 
 const A21: f64 = 1.0 / 2.0;
@@ -26,19 +26,8 @@ const E3: f64 = 1.0 / 9.0;
 const E4: f64 = -1.0 / 8.0;
 
 /// The Bogacki–Shampine 3(2) pair's stages.
-pub struct Bs3<const N: usize> {
-    k: [[f64; N]; 2],
-    ys: [f64; N],
-}
-
-impl<const N: usize> Default for Bs3<N> {
-    fn default() -> Self {
-        Self {
-            k: [[0.0; N]; 2],
-            ys: [0.0; N],
-        }
-    }
-}
+#[derive(Default)]
+pub struct Bs3<const N: usize>(Stages<N, 2>);
 
 impl<const N: usize> Pair<N> for Bs3<N> {
     const EXPONENT: f64 = 1.0 / 3.0;
@@ -56,8 +45,8 @@ impl<const N: usize> Pair<N> for Bs3<N> {
         y1: &mut [f64; N],
         k4: &mut [f64; N],
     ) -> bool {
-        let [k2, k3] = &mut self.k;
-        let ys = &mut self.ys;
+        let [k2, k3] = &mut self.0.k;
+        let ys = &mut self.0.ys;
         let mut ok = true;
         stage(ys, y, hs, [A21], [k1]);
         ok &= f.eval(ys, k2);
@@ -70,7 +59,7 @@ impl<const N: usize> Pair<N> for Bs3<N> {
 
     #[inline(always)]
     fn error(&self, i: usize, k1: &[f64; N], k4: &[f64; N], hs: f64) -> f64 {
-        let [k2, k3] = &self.k;
+        let [k2, k3] = &self.0.k;
         hs * (E1 * k1[i] + E2 * k2[i] + E3 * k3[i] + E4 * k4[i])
     }
 
@@ -91,7 +80,7 @@ impl<const N: usize> Pair<N> for Bs3<N> {
             y_hat[i] = y1[i] - self.error(i, k1, k4, hs);
         }
         stats.rhs += 1;
-        let k_hat = &mut self.k[0];
+        let k_hat = &mut self.0.k[0];
         if !f.eval(&y_hat, k_hat) {
             return 0.0;
         }

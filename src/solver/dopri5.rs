@@ -1,7 +1,7 @@
 //! Explicit Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, Solving ODEs I, §II.5 and the
 //! DOPRI5 code), the pair for tight tolerances; the step loop is `explicit.rs`.
 
-use super::explicit::{stage, stiffness_ratio, Pair};
+use super::explicit::{stage, stiffness_ratio, Pair, Stages};
 use super::{Rhs, Stats};
 
 const C2: f64 = 1.0 / 5.0;
@@ -38,19 +38,8 @@ const E7: f64 = -1.0 / 40.0;
 const _: [f64; 4] = [C2, C3, C4, C5];
 
 /// The Dormand–Prince 5(4) pair's stages.
-pub struct Dopri5<const N: usize> {
-    k: [[f64; N]; 5],
-    ys: [f64; N],
-}
-
-impl<const N: usize> Default for Dopri5<N> {
-    fn default() -> Self {
-        Self {
-            k: [[0.0; N]; 5],
-            ys: [0.0; N],
-        }
-    }
-}
+#[derive(Default)]
+pub struct Dopri5<const N: usize>(Stages<N, 5>);
 
 impl<const N: usize> Pair<N> for Dopri5<N> {
     const EXPONENT: f64 = 0.2;
@@ -68,8 +57,8 @@ impl<const N: usize> Pair<N> for Dopri5<N> {
         y1: &mut [f64; N],
         k7: &mut [f64; N],
     ) -> bool {
-        let [k2, k3, k4, k5, k6] = &mut self.k;
-        let ys = &mut self.ys;
+        let [k2, k3, k4, k5, k6] = &mut self.0.k;
+        let ys = &mut self.0.ys;
         let mut ok = true;
         stage(ys, y, hs, [A21], [k1]);
         ok &= f.eval(ys, k2);
@@ -88,7 +77,7 @@ impl<const N: usize> Pair<N> for Dopri5<N> {
 
     #[inline(always)]
     fn error(&self, i: usize, k1: &[f64; N], k7: &[f64; N], hs: f64) -> f64 {
-        let [_, k3, k4, k5, k6] = &self.k;
+        let [_, k3, k4, k5, k6] = &self.0.k;
         hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
     }
 
@@ -102,6 +91,6 @@ impl<const N: usize> Pair<N> for Dopri5<N> {
         hs: f64,
         _: &mut Stats,
     ) -> f64 {
-        stiffness_ratio(y1, k7, &self.ys, &self.k[4], hs)
+        stiffness_ratio(y1, k7, &self.0.ys, &self.0.k[4], hs)
     }
 }

@@ -10,7 +10,7 @@
 //! sits at its stability boundary through the stiff part of the reference flexion, handed
 //! that part to the Rosenbrock fallback at ten times the cost.
 
-use super::{Control, Outcome, Rhs, Stats};
+use super::{next_step, Control, Outcome, Rhs, Stats};
 
 /// The stiffness test counts only where ρ is above this [1/s]. Held at its stability
 /// boundary an explicit pair is still cheaper than the Rosenbrock fallback (a Jacobian of
@@ -53,6 +53,23 @@ pub trait Pair<const N: usize>: Default {
         hs: f64,
         stats: &mut Stats,
     ) -> f64;
+}
+
+/// The stage storage of a pair: `K` stage derivatives and one stage point.
+pub struct Stages<const N: usize, const K: usize> {
+    /// Stage derivatives (the pair's own numbering).
+    pub(super) k: [[f64; N]; K],
+    /// A stage point.
+    pub(super) ys: [f64; N],
+}
+
+impl<const N: usize, const K: usize> Default for Stages<N, K> {
+    fn default() -> Self {
+        Self {
+            k: [[0.0; N]; K],
+            ys: [0.0; N],
+        }
+    }
 }
 
 /// h ‖ka − kb‖ / ‖ya − yb‖, or 0 where ya = yb.
@@ -108,20 +125,15 @@ pub fn integrate<const N: usize, P: Pair<N>>(
     let mut steps = 0usize;
     let mut h_prop = (*h).min(ctl.h_max);
     loop {
-        let remaining = t_end - *t;
-        if remaining <= 0.0 {
-            *fsal = Some(k1);
-            return Outcome::Done;
-        }
-        if steps >= ctl.max_steps {
-            return Outcome::TooManySteps;
-        }
-        let last = h_prop * 1.01 >= remaining;
-        let hs = if last { remaining } else { h_prop };
-        if hs < ctl.h_min * t_end.abs().max(1.0) {
-            return Outcome::Underflow(hs);
-        }
-        steps += 1;
+        let (hs, last) = match next_step(*t, t_end, h_prop, &mut steps, ctl) {
+            Ok(step) => step,
+            Err(out) => {
+                if out == Outcome::Done {
+                    *fsal = Some(k1);
+                }
+                return out;
+            }
+        };
         let ok = pair.step(f, y, &k1, hs, &mut y1, &mut k_end);
         stats.rhs += P::EVALS;
         if !ok {

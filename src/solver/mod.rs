@@ -159,6 +159,32 @@ pub fn integrate_with<const N: usize>(
     }
 }
 
+/// The next step of a step loop at `t` toward `t_end` from the proposal `h_prop` [s]:
+/// `Ok((hs, last))`, the step and whether it ends the interval (a proposal within 1 % of the
+/// rest is stretched to it), counting it in `steps`; or how the loop ends.
+fn next_step(
+    t: f64,
+    t_end: f64,
+    h_prop: f64,
+    steps: &mut usize,
+    ctl: &Control,
+) -> Result<(f64, bool), Outcome> {
+    let remaining = t_end - t;
+    if remaining <= 0.0 {
+        return Err(Outcome::Done);
+    }
+    if *steps >= ctl.max_steps {
+        return Err(Outcome::TooManySteps);
+    }
+    let last = h_prop * 1.01 >= remaining;
+    let hs = if last { remaining } else { h_prop };
+    if hs < ctl.h_min * t_end.abs().max(1.0) {
+        return Err(Outcome::Underflow(hs));
+    }
+    *steps += 1;
+    Ok((hs, last))
+}
+
 /// A first step: small against the interval and the tolerance.
 fn initial_step(span: f64, ctl: &Control) -> f64 {
     (1e-4 * ctl.rtol.powf(0.2) / 1e-5f64.powf(0.2))

@@ -3,7 +3,7 @@
 //! The Jacobian is formed by forward differences at every step; W = I − h d J is factored
 //! by a stack-allocated LU (nalgebra), so a step allocates nothing.
 
-use super::{Control, Outcome, Rhs, Stats};
+use super::{next_step, Control, Outcome, Rhs, Stats};
 
 /// The method is of order 2 and its error estimate optimistic on this plant: it runs at
 /// this fraction of the requested tolerances so that its global error matches the explicit
@@ -33,19 +33,10 @@ pub fn integrate<const N: usize>(
     let mut jac_valid = false;
     let mut fy = [0.0; N];
     loop {
-        let remaining = t_end - *t;
-        if remaining <= 0.0 {
-            return Outcome::Done;
-        }
-        if steps >= ctl.max_steps {
-            return Outcome::TooManySteps;
-        }
-        let last = h_prop * 1.01 >= remaining;
-        let hs = if last { remaining } else { h_prop };
-        if hs < ctl.h_min * t_end.abs().max(1.0) {
-            return Outcome::Underflow(hs);
-        }
-        steps += 1;
+        let (hs, last) = match next_step(*t, t_end, h_prop, &mut steps, ctl) {
+            Ok(step) => step,
+            Err(out) => return out,
+        };
         if !jac_valid {
             // forward-difference Jacobian at y
             for j in 0..N {
