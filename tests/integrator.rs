@@ -81,7 +81,11 @@ fn the_reference_flexion_in_one_call_per_phase_needs_no_fallback() {
     let mut coarse = start(ArmParams::default(), Control::default());
     let mut fine = start(ArmParams::default(), tight());
     let (a, b) = (phases(&mut coarse), phases(&mut fine));
-    eprintln!("one call per phase: {:?}", coarse.stats());
+    eprintln!(
+        "one call per phase: elbow error {:e} rad, {:?}",
+        (a - b).abs(),
+        coarse.stats()
+    );
     assert_eq!(coarse.stats().fallbacks, 0, "{:?}", coarse.stats());
     assert!((a - b).abs() <= 1e-5, "elbow error {:e} rad", (a - b).abs());
     // the explicit pair's cost: well under two thousand evaluations for the second

@@ -5,10 +5,11 @@
 //! Why it, and not Dopri5, at the default tolerance: the reference flexion is limited by
 //! stability (weakly activated fibres relaxing at up to 1600 /s), where the step costs
 //! what the real stability interval allows per evaluation, 2.51 / 3 against Dopri5's
-//! 3.31 / 6. Measured on the reference flexion (elbow error on a 10 ms grid against a
-//! run at 1e-12): Bogacki–Shampine at 1e-5 is 4.0e-6 rad in 1000 RHS, Dopri5 at 1e-6
-//! 2.4e-6 rad in 1336; with a 1 ms communication step 3109 RHS against 6004. Below an
-//! error of about 1e-6 rad Dopri5's order wins (`super::LOW_ORDER_FROM`).
+//! 3.31 / 6. Measured on the reference flexion through `Simulation` (elbow error on a
+//! 10 ms grid against a run at 1e-12): Bogacki–Shampine at 1e-5 is 2.7e-6 rad in 1778 RHS,
+//! Dopri5 at 1e-6 2.6e-6 rad in 2118; in one call per phase 1088 RHS against 1537; with a
+//! 1 ms communication step 3234 against 6036. Below an error of about 1e-6 rad Dopri5's
+//! order wins (`super::LOW_ORDER_FROM`).
 
 use super::explicit::{stage, stiffness_ratio, Pair, Stages};
 use super::{Rhs, Stats};
