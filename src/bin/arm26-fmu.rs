@@ -1,9 +1,9 @@
-//! Packages `Arm26.fmu` from the release build of the library.
+//! Packages `Arm26.fmu` from the release build of the library (`crates/arm26-fmu`).
 //!
 //! `cargo run --release --bin arm26-fmu [-- --out target/fmu/Arm26.fmu]` writes the FMU
-//! (modelDescription.xml, binaries/linux64/Arm26.so, documentation/index.html);
-//! `--write-description PATH` also writes the model description there (used to refresh
-//! the committed `fmu/modelDescription.xml`).
+//! (modelDescription.xml, binaries/linux64/Arm26.so, documentation/index.html); the
+//! description and the page are the committed `fmu/` files, which the FMU crate's tests
+//! regenerate from its variable table.
 
 use std::path::PathBuf;
 
@@ -16,7 +16,6 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let mut out = PathBuf::from("target/fmu/Arm26.fmu");
-    let mut description: Option<PathBuf> = None;
     let mut lib: Option<PathBuf> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -27,10 +26,9 @@ fn run() -> Result<(), String> {
         };
         match a.as_str() {
             "--out" => out = value("--out")?,
-            "--write-description" => description = Some(value("--write-description")?),
             "--library" => lib = Some(value("--library")?),
             "-h" | "--help" => {
-                println!("usage: arm26-fmu [--out FILE.fmu] [--library libarm26.so] [--write-description FILE.xml]");
+                println!("usage: arm26-fmu [--out FILE.fmu] [--library libarm26.so]");
                 return Ok(());
             }
             other => return Err(format!("unknown argument {other:?} (see --help)")),
@@ -38,15 +36,15 @@ fn run() -> Result<(), String> {
     }
     let lib = match lib {
         Some(l) => l,
-        None => arm26::fmi2::package::find_library(
+        None => arm26::master::package::find_library(
             &std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?,
         ),
     };
-    if let Some(p) = &description {
-        std::fs::write(p, arm26::fmi2::model_description_xml())
-            .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
-    }
-    arm26::fmi2::package::write_fmu(&lib, &out)?;
-    println!("wrote {} (GUID {})", out.display(), arm26::fmi2::guid());
+    arm26::master::package::write_fmu(&lib, &out)?;
+    println!(
+        "wrote {} (GUID {})",
+        out.display(),
+        arm26::master::package::guid()?
+    );
     Ok(())
 }

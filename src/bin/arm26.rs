@@ -155,7 +155,7 @@ fn load(common: &Common) -> Result<(Arc<Fmu>, ControlParams), String> {
             let exe =
                 std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
             let out = common.out.join("Arm26.fmu");
-            arm26::fmi2::package::write_fmu(&arm26::fmi2::package::find_library(&exe), &out)?;
+            arm26::master::package::write_fmu(&arm26::master::package::find_library(&exe), &out)?;
             out
         }
     };

@@ -8,8 +8,9 @@
 
 use super::description::{self, Description, VarType};
 use super::log::{arm26_master_logger, LogEnv, LogMessage};
-use crate::fmi2::ffi::*;
-use std::ffi::{c_char, c_void, CString};
+use fmi2_export::ffi::*;
+use fmi2_export::Fmi2Functions;
+use std::ffi::{c_void, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -104,64 +105,9 @@ pub enum Success {
     Warning(Vec<LogMessage>),
 }
 
-macro_rules! api {
-    ($($field:ident : $sym:literal => $ty:ty),* $(,)?) => {
-        /// The FMI 2.0 Co-Simulation functions of a loaded binary.
-        #[allow(missing_docs)]
-        struct Api { $($field: $ty),* }
-        impl Api {
-            fn load(lib: &libloading::Library) -> Result<Self, ImportError> {
-                // SAFETY: each symbol is looked up with the signature the FMI 2.0 standard
-                // gives it; the pointers stay valid while `lib` is loaded (Fmu keeps it)
-                unsafe {
-                    Ok(Self { $($field: *lib.get::<$ty>(concat!($sym, "\0").as_bytes()).map_err(|_| ImportError::MissingSymbol($sym))?),* })
-                }
-            }
-        }
-    };
-}
-
-type Vr = fmi2ValueReference;
-api! {
-    get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> *const c_char,
-    get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> *const c_char,
-    set_debug_logging: "fmi2SetDebugLogging" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
-    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
-    free_instance: "fmi2FreeInstance" => unsafe extern "C" fn(fmi2Component),
-    setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
-    enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    exit_initialization_mode: "fmi2ExitInitializationMode" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    terminate: "fmi2Terminate" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    reset: "fmi2Reset" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    get_real: "fmi2GetReal" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Real) -> fmi2Status,
-    get_integer: "fmi2GetInteger" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Integer) -> fmi2Status,
-    get_boolean: "fmi2GetBoolean" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Boolean) -> fmi2Status,
-    get_string: "fmi2GetString" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2String) -> fmi2Status,
-    set_real: "fmi2SetReal" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Real) -> fmi2Status,
-    set_integer: "fmi2SetInteger" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer) -> fmi2Status,
-    set_boolean: "fmi2SetBoolean" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Boolean) -> fmi2Status,
-    set_string: "fmi2SetString" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2String) -> fmi2Status,
-    get_fmu_state: "fmi2GetFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    set_fmu_state: "fmi2SetFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
-    free_fmu_state: "fmi2FreeFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
-    serialize_fmu_state: "fmi2SerializeFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
-    get_directional_derivative: "fmi2GetDirectionalDerivative" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const Vr, usize, *const fmi2Real, *mut fmi2Real) -> fmi2Status,
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer, *const fmi2Real) -> fmi2Status,
-    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer, *mut fmi2Real) -> fmi2Status,
-    do_step: "fmi2DoStep" => unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
-    cancel_step: "fmi2CancelStep" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    get_status: "fmi2GetStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
-    get_real_status: "fmi2GetRealStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status,
-    get_integer_status: "fmi2GetIntegerStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status,
-    get_boolean_status: "fmi2GetBooleanStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status,
-    get_string_status: "fmi2GetStringStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
-}
-
 /// A loaded FMU: its unpacked directory, description and binary.
 pub struct Fmu {
-    api: Api,
+    api: Fmi2Functions,
     // dropped after `api`, before `dir`
     _lib: libloading::Library,
     /// The parsed description.
@@ -250,7 +196,17 @@ impl Fmu {
         // code by the nature of co-simulation
         let lib = unsafe { libloading::Library::new(&so) }
             .map_err(|e| ImportError::Library(so.clone(), e.to_string()))?;
-        let api = Api::load(&lib)?;
+        // SAFETY: each symbol is looked up by its FMI 2.0 name and used with the signature
+        // the standard gives it (the export crate's table); the pointers stay valid while
+        // `lib` is loaded (Fmu keeps it, and drops it after `api`)
+        let api = unsafe {
+            Fmi2Functions::load(|name| {
+                lib.get::<*const std::ffi::c_void>(name.to_bytes_with_nul())
+                    .ok()
+                    .map(|s| *s)
+            })
+        }
+        .map_err(ImportError::MissingSymbol)?;
         Ok(Arc::new(Self {
             api,
             _lib: lib,
@@ -267,14 +223,14 @@ impl Fmu {
     /// `fmi2GetVersion` of the binary.
     pub fn version(&self) -> String {
         // SAFETY: the function takes no arguments and returns a static string
-        let p = unsafe { (self.api.get_version)() };
+        let p = unsafe { (self.api.fmi2GetVersion)() };
         unsafe { c_str(p) }.unwrap_or("").to_owned()
     }
 
     /// `fmi2GetTypesPlatform` of the binary.
     pub fn types_platform(&self) -> String {
         // SAFETY: as for version
-        let p = unsafe { (self.api.get_types_platform)() };
+        let p = unsafe { (self.api.fmi2GetTypesPlatform)() };
         unsafe { c_str(p) }.unwrap_or("").to_owned()
     }
 
@@ -352,7 +308,7 @@ impl Fmu {
         // SAFETY: all strings are valid and zero-terminated (or NULL on purpose); callbacks
         // and log live as long as the returned Instance, which frees the component first
         let comp = unsafe {
-            (self.api.instantiate)(
+            (self.api.fmi2Instantiate)(
                 name_c.as_ref().map_or(std::ptr::null(), |c| c.as_ptr()),
                 a.fmu_type,
                 guid.as_ref().map_or(std::ptr::null(), |c| c.as_ptr()),
@@ -467,7 +423,7 @@ impl Instance {
             .collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
         let s = unsafe {
-            (self.fmu.api.set_debug_logging)(self.comp, fmi2Boolean::from(on), p.len(), p.as_ptr())
+            (self.fmu.api.fmi2SetDebugLogging)(self.comp, fmi2Boolean::from(on), p.len(), p.as_ptr())
         };
         self.check("fmi2SetDebugLogging", s)
     }
@@ -480,7 +436,7 @@ impl Instance {
         stop: Option<f64>,
     ) -> Result<Success, ImportError> {
         let s = unsafe {
-            (self.fmu.api.setup_experiment)(
+            (self.fmu.api.fmi2SetupExperiment)(
                 self.comp,
                 fmi2Boolean::from(tolerance.is_some()),
                 tolerance.unwrap_or(0.0),
@@ -494,39 +450,39 @@ impl Instance {
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.enter_initialization_mode)(self.comp) };
+        let s = unsafe { (self.fmu.api.fmi2EnterInitializationMode)(self.comp) };
         self.check("fmi2EnterInitializationMode", s)
     }
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.exit_initialization_mode)(self.comp) };
+        let s = unsafe { (self.fmu.api.fmi2ExitInitializationMode)(self.comp) };
         self.check("fmi2ExitInitializationMode", s)
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.terminate)(self.comp) };
+        let s = unsafe { (self.fmu.api.fmi2Terminate)(self.comp) };
         self.check("fmi2Terminate", s)
     }
 
     /// fmi2Reset.
     pub fn reset(&mut self) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.reset)(self.comp) };
+        let s = unsafe { (self.fmu.api.fmi2Reset)(self.comp) };
         self.check("fmi2Reset", s)
     }
 
     /// fmi2GetReal.
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<Success, ImportError> {
         let n = vr.len().min(out.len());
-        let s = unsafe { (self.fmu.api.get_real)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
+        let s = unsafe { (self.fmu.api.fmi2GetReal)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
     }
 
     /// fmi2SetReal.
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<Success, ImportError> {
         let n = vr.len().min(values.len());
-        let s = unsafe { (self.fmu.api.set_real)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
+        let s = unsafe { (self.fmu.api.fmi2SetReal)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
         self.check("fmi2SetReal", s)
     }
 
@@ -534,7 +490,7 @@ impl Instance {
     pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<Success, ImportError> {
         let mut raw = vec![0; vr.len().min(out.len())];
         let s = unsafe {
-            (self.fmu.api.get_boolean)(self.comp, vr.as_ptr(), raw.len(), raw.as_mut_ptr())
+            (self.fmu.api.fmi2GetBoolean)(self.comp, vr.as_ptr(), raw.len(), raw.as_mut_ptr())
         };
         let r = self.check("fmi2GetBoolean", s)?;
         for (o, v) in out.iter_mut().zip(raw) {
@@ -547,58 +503,58 @@ impl Instance {
     pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<Success, ImportError> {
         let raw: Vec<fmi2Boolean> = values.iter().map(|&b| fmi2Boolean::from(b)).collect();
         let n = vr.len().min(raw.len());
-        let s = unsafe { (self.fmu.api.set_boolean)(self.comp, vr.as_ptr(), n, raw.as_ptr()) };
+        let s = unsafe { (self.fmu.api.fmi2SetBoolean)(self.comp, vr.as_ptr(), n, raw.as_ptr()) };
         self.check("fmi2SetBoolean", s)
     }
 
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<Success, ImportError> {
         let n = vr.len().min(out.len());
-        let s = unsafe { (self.fmu.api.get_integer)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
+        let s = unsafe { (self.fmu.api.fmi2GetInteger)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
         self.check("fmi2GetInteger", s)
     }
 
     /// fmi2SetInteger.
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<Success, ImportError> {
         let n = vr.len().min(values.len());
-        let s = unsafe { (self.fmu.api.set_integer)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
+        let s = unsafe { (self.fmu.api.fmi2SetInteger)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
         self.check("fmi2SetInteger", s)
     }
 
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.do_step)(self.comp, t, h, FMI2_TRUE) };
+        let s = unsafe { (self.fmu.api.fmi2DoStep)(self.comp, t, h, FMI2_TRUE) };
         self.check("fmi2DoStep", s)
     }
 
     /// fmi2GetFMUstate into a new state.
     pub fn get_state(&mut self) -> Result<FmuState, ImportError> {
         let mut p: fmi2FMUstate = std::ptr::null_mut();
-        let s = unsafe { (self.fmu.api.get_fmu_state)(self.comp, &mut p) };
+        let s = unsafe { (self.fmu.api.fmi2GetFMUstate)(self.comp, &mut p) };
         self.check("fmi2GetFMUstate", s)?;
         Ok(FmuState(p))
     }
 
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, state: &FmuState) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.set_fmu_state)(self.comp, state.0) };
+        let s = unsafe { (self.fmu.api.fmi2SetFMUstate)(self.comp, state.0) };
         self.check("fmi2SetFMUstate", s)
     }
 
     /// fmi2FreeFMUstate.
     pub fn free_state(&mut self, mut state: FmuState) -> Result<Success, ImportError> {
-        let s = unsafe { (self.fmu.api.free_fmu_state)(self.comp, &mut state.0) };
+        let s = unsafe { (self.fmu.api.fmi2FreeFMUstate)(self.comp, &mut state.0) };
         self.check("fmi2FreeFMUstate", s)
     }
 
     /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
     pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, ImportError> {
         let mut size = 0usize;
-        let s = unsafe { (self.fmu.api.serialized_fmu_state_size)(self.comp, state.0, &mut size) };
+        let s = unsafe { (self.fmu.api.fmi2SerializedFMUstateSize)(self.comp, state.0, &mut size) };
         self.check("fmi2SerializedFMUstateSize", s)?;
         let mut buf = vec![0u8; size];
         let s = unsafe {
-            (self.fmu.api.serialize_fmu_state)(
+            (self.fmu.api.fmi2SerializeFMUstate)(
                 self.comp,
                 state.0,
                 buf.as_mut_ptr() as *mut fmi2Byte,
@@ -613,7 +569,7 @@ impl Instance {
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, ImportError> {
         let mut p: fmi2FMUstate = std::ptr::null_mut();
         let s = unsafe {
-            (self.fmu.api.deserialize_fmu_state)(
+            (self.fmu.api.fmi2DeSerializeFMUstate)(
                 self.comp,
                 bytes.as_ptr() as *const fmi2Byte,
                 bytes.len(),
@@ -627,7 +583,7 @@ impl Instance {
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
     pub fn last_successful_time(&mut self) -> Result<f64, ImportError> {
         let mut t = f64::NAN;
-        let s = unsafe { (self.fmu.api.get_real_status)(self.comp, 2, &mut t) };
+        let s = unsafe { (self.fmu.api.fmi2GetRealStatus)(self.comp, 2, &mut t) };
         self.check("fmi2GetRealStatus", s)?;
         Ok(t)
     }
@@ -645,12 +601,12 @@ impl Instance {
         unsafe {
             match call {
                 RawCall::GetRealNull(n) => {
-                    (a.get_real)(c, std::ptr::null(), n, std::ptr::null_mut())
+                    (a.fmi2GetReal)(c, std::ptr::null(), n, std::ptr::null_mut())
                 }
-                RawCall::SetRealNull(n) => (a.set_real)(c, std::ptr::null(), n, std::ptr::null()),
-                RawCall::GetString => (a.get_string)(c, vr.as_ptr(), 1, &mut sp),
-                RawCall::SetString => (a.set_string)(c, vr.as_ptr(), 1, &sp),
-                RawCall::DirectionalDerivative => (a.get_directional_derivative)(
+                RawCall::SetRealNull(n) => (a.fmi2SetReal)(c, std::ptr::null(), n, std::ptr::null()),
+                RawCall::GetString => (a.fmi2GetString)(c, vr.as_ptr(), 1, &mut sp),
+                RawCall::SetString => (a.fmi2SetString)(c, vr.as_ptr(), 1, &sp),
+                RawCall::DirectionalDerivative => (a.fmi2GetDirectionalDerivative)(
                     c,
                     vr.as_ptr(),
                     1,
@@ -660,22 +616,22 @@ impl Instance {
                     r.as_mut_ptr(),
                 ),
                 RawCall::SetInputDerivatives => {
-                    (a.set_real_input_derivatives)(c, vr.as_ptr(), 1, i.as_ptr(), r.as_ptr())
+                    (a.fmi2SetRealInputDerivatives)(c, vr.as_ptr(), 1, i.as_ptr(), r.as_ptr())
                 }
                 RawCall::GetOutputDerivatives => {
-                    (a.get_real_output_derivatives)(c, vr.as_ptr(), 1, i.as_ptr(), r.as_mut_ptr())
+                    (a.fmi2GetRealOutputDerivatives)(c, vr.as_ptr(), 1, i.as_ptr(), r.as_mut_ptr())
                 }
-                RawCall::CancelStep => (a.cancel_step)(c),
-                RawCall::GetStatus => (a.get_status)(c, 0, &mut st),
-                RawCall::GetIntegerStatus => (a.get_integer_status)(c, 0, i.as_mut_ptr()),
-                RawCall::GetBooleanStatus => (a.get_boolean_status)(c, 3, i.as_mut_ptr()),
-                RawCall::GetStringStatus => (a.get_string_status)(c, 1, &mut sp),
-                RawCall::DoStep(t, h) => (a.do_step)(c, t, h, FMI2_TRUE),
-                RawCall::SetFmuStateNull => (a.set_fmu_state)(c, std::ptr::null_mut()),
-                RawCall::GetFmuStateNull => (a.get_fmu_state)(c, std::ptr::null_mut()),
-                RawCall::NullInstance => (a.do_step)(std::ptr::null_mut(), 0.0, 0.1, FMI2_TRUE),
+                RawCall::CancelStep => (a.fmi2CancelStep)(c),
+                RawCall::GetStatus => (a.fmi2GetStatus)(c, 0, &mut st),
+                RawCall::GetIntegerStatus => (a.fmi2GetIntegerStatus)(c, 0, i.as_mut_ptr()),
+                RawCall::GetBooleanStatus => (a.fmi2GetBooleanStatus)(c, 3, i.as_mut_ptr()),
+                RawCall::GetStringStatus => (a.fmi2GetStringStatus)(c, 1, &mut sp),
+                RawCall::DoStep(t, h) => (a.fmi2DoStep)(c, t, h, FMI2_TRUE),
+                RawCall::SetFmuStateNull => (a.fmi2SetFMUstate)(c, std::ptr::null_mut()),
+                RawCall::GetFmuStateNull => (a.fmi2GetFMUstate)(c, std::ptr::null_mut()),
+                RawCall::NullInstance => (a.fmi2DoStep)(std::ptr::null_mut(), 0.0, 0.1, FMI2_TRUE),
                 RawCall::DebugLoggingNullCategories(n) => {
-                    (a.set_debug_logging)(c, FMI2_TRUE, n, std::ptr::null())
+                    (a.fmi2SetDebugLogging)(c, FMI2_TRUE, n, std::ptr::null())
                 }
             }
         }
@@ -724,6 +680,6 @@ pub enum RawCall {
 impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: comp came from fmi2Instantiate of this FMU and is freed exactly once
-        unsafe { (self.fmu.api.free_instance)(self.comp) };
+        unsafe { (self.fmu.api.fmi2FreeInstance)(self.comp) };
     }
 }

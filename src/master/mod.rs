@@ -16,6 +16,7 @@ pub mod heatmap;
 pub mod importer;
 pub mod log;
 pub mod openloop;
+pub mod package;
 pub mod paper_figures;
 pub mod params;
 pub mod report;

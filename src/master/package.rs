@@ -1,11 +1,26 @@
 //! Writes `Arm26.fmu`: modelDescription.xml, binaries/linux64/Arm26.so and
-//! documentation/index.html, from the compiled library.
+//! documentation/index.html, from the compiled library of `crates/arm26-fmu` and the
+//! description and page generated from its variable table (committed in `fmu/`, checked
+//! against the table by that crate's tests).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// The compiled library next to `exe` (a program of this crate): `libarm26.so` beside it or
-/// in `deps/`, where `cargo run`/`cargo test` leave the fresh build; the newer one.
+/// The model description of the FMU (`fmu/modelDescription.xml`).
+pub const MODEL_DESCRIPTION: &str = include_str!("../../fmu/modelDescription.xml");
+
+/// The documentation page of the FMU (`fmu/documentation/index.html`).
+pub const DOCUMENTATION: &str = include_str!("../../fmu/documentation/index.html");
+
+/// The GUID of [`MODEL_DESCRIPTION`].
+pub fn guid() -> Result<String, String> {
+    super::description::parse(MODEL_DESCRIPTION)
+        .map(|d| d.guid)
+        .map_err(|e| format!("fmu/modelDescription.xml: {e}"))
+}
+
+/// The compiled library next to `exe` (a program of this workspace): `libarm26.so` beside
+/// it or in `deps/`, where `cargo run`/`cargo test` leave the fresh build; the newer one.
 pub fn find_library(exe: &Path) -> PathBuf {
     let dir = exe.parent().unwrap_or(Path::new("."));
     let candidates = [
@@ -48,12 +63,12 @@ pub fn write_archive(out: &Path, entries: &[(&str, &[u8])]) -> Result<(), String
 pub fn write_fmu(lib: &Path, out: &Path) -> Result<(), String> {
     let so = std::fs::read(lib).map_err(|e| {
         format!(
-            "cannot read the library {}: {e} (build it with cargo build --release)",
+            "cannot read the library {}: {e} (build it with cargo build --release at the workspace root)",
             lib.display()
         )
     })?;
-    let xml = super::model_description_xml();
-    let html = super::documentation::index_html();
+    let xml = MODEL_DESCRIPTION;
+    let html = DOCUMENTATION;
     write_archive(
         out,
         &[

@@ -4,21 +4,13 @@
 use super::ffi::*;
 use std::ffi::CString;
 
-/// The log categories declared in `modelDescription.xml`, in this order.
-pub const CATEGORIES: [(&str, &str); 4] = [
-    (
-        "logStatusWarning",
-        "warnings: clamped stimulations and other accepted-but-odd input",
-    ),
-    (
-        "logStatusError",
-        "errors: refused values, calls in the wrong state, integrator failures",
-    ),
-    (
-        "logStatusFatal",
-        "fatal: a caught panic; the instance is unusable",
-    ),
-    ("logCalls", "debug: every call with its arguments"),
+/// The log categories every FMU of this crate declares in `modelDescription.xml`, in this
+/// order (their descriptions are the FMU's own).
+pub const CATEGORIES: [&str; 4] = [
+    "logStatusWarning",
+    "logStatusError",
+    "logStatusFatal",
+    "logCalls",
 ];
 
 /// Index of a category in [`CATEGORIES`].
@@ -82,7 +74,7 @@ impl Logger {
         }
         let mut unknown = Vec::new();
         for n in names {
-            match CATEGORIES.iter().position(|(c, _)| c == n) {
+            match CATEGORIES.iter().position(|c| c == n) {
                 Some(k) => self.enabled[k] = on,
                 None => unknown.push((*n).to_owned()),
             }
@@ -102,7 +94,7 @@ impl Logger {
             return;
         }
         let Some(cb) = self.callback else { return };
-        let cat = CString::new(CATEGORIES[k].0).unwrap_or_default();
+        let cat = CString::new(CATEGORIES[k]).unwrap_or_default();
         let msg = CString::new(text.replace('\0', " ")).unwrap_or_default();
         // SAFETY: the callback was given by the host for this purpose; all strings are
         // valid, zero-terminated and outlive the call; the format is "%s" with one string.

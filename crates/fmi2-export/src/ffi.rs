@@ -1,9 +1,11 @@
 //! The C types of FMI 2.0 (`fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`) and the named
 //! helpers that turn raw pointers into Rust values. Enumerations that arrive from C are
 //! kept as `c_int` so an out-of-range value is an error, not undefined behaviour.
+//! The helpers are the only places where a pointer from the host becomes a reference.
 #![allow(non_camel_case_types, non_snake_case)]
 
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
+pub use std::ffi::{c_char, c_void};
+use std::ffi::{c_int, c_uint, CStr};
 
 /// Pointer to an FMU instance.
 pub type fmi2Component = *mut c_void;
@@ -42,6 +44,10 @@ pub const FMI2_DISCARD: fmi2Status = 2;
 pub const FMI2_ERROR: fmi2Status = 3;
 /// fmi2Fatal.
 pub const FMI2_FATAL: fmi2Status = 4;
+/// fmi2LastSuccessfulTime (an `fmi2StatusKind`).
+pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
+/// fmi2Terminated (an `fmi2StatusKind`).
+pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 /// fmi2CoSimulation.
 pub const FMI2_COSIMULATION: fmi2Type = 1;
 /// fmi2True.
@@ -60,12 +66,12 @@ pub type fmi2CallbackLogger = Option<
         ...
     ),
 >;
-/// The host's allocator (unused: this FMU allocates itself).
+/// The host's allocator (unused by FMUs of this crate: they allocate themselves).
 pub type fmi2CallbackAllocateMemory =
     Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
 /// The host's deallocator (unused).
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
-/// Asynchronous step notification (unused: steps are synchronous).
+/// Asynchronous step notification (unused: steps of this crate's FMUs are synchronous).
 pub type fmi2StepFinished =
     Option<unsafe extern "C" fn(env: fmi2ComponentEnvironment, status: fmi2Status)>;
 
@@ -93,6 +99,7 @@ pub unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
+        // SAFETY: non-null and zero-terminated (the caller's contract)
         unsafe { CStr::from_ptr(p) }.to_str().ok()
     }
 }
@@ -107,6 +114,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     } else if p.is_null() {
         None
     } else {
+        // SAFETY: non-null with n valid elements (the caller's contract)
         Some(unsafe { std::slice::from_raw_parts(p, n) })
     }
 }
@@ -121,6 +129,7 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     } else if p.is_null() {
         None
     } else {
+        // SAFETY: non-null with n valid, writable elements (the caller's contract)
         Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
     }
 }

@@ -1,76 +1,36 @@
-//! FMU states: an in-memory copy of an instance's [`Core`], and its serialized form.
+//! The payload of a serialized FMU state (an instance's [`Core`]); the export crate frames
+//! it (magic `b"ARM26FMS"`, format version, length, FMI state, checksum) and refuses a
+//! buffer with a wrong frame before this code sees it.
 //!
-//! Layout (little endian): magic `b"ARM26FMS"`, format version (u32), payload length (u64),
-//! payload, FNV-1a 64 checksum of the payload (u64). The payload holds values only: the
-//! FMI state, start/stop time, every parameter and input in variable-table order, and the
-//! simulation's time, state vector, step proposal and counters. A buffer with a wrong
-//! magic, version, length or checksum is rejected, and so is one whose values the setters
-//! would refuse (the same checks: `Core::write_setting`, `check_times`, the model's
+//! Layout (little endian): start/stop time, every parameter and input in variable-table
+//! order, and the simulation's time, state vector, step proposal and counters. A payload
+//! is rejected when its values are ones the setters would refuse (the same checks: `Core::write_setting`, `check_times`, the model's
 //! parameter and inertia checks) or whose simulation fails the checks of every
 //! fmi2DoStep (`check_physical`: finite state and outputs, bounded joint speeds and
 //! angles; the time between the start and the stop time).
 
-use super::instance::{check_physical, check_times, Core, FmiError};
-use super::state_machine::State;
-use super::variables::{self, Causality, Tables};
-use crate::model::{state, Arm26};
-use crate::simulation::SavedState;
-use crate::solver::Stats;
+use crate::instance::{check_physical, check_times, Core};
+use crate::variables::{self, Causality, Tables};
+use fmi2_export::FmiError;
+use arm26_model::model::{state, Arm26};
+use arm26_model::simulation::SavedState;
+use arm26_model::solver::Stats;
 
-const MAGIC: &[u8; 8] = b"ARM26FMS";
-const VERSION: u32 = 1;
+/// Opens every serialized Arm26 FMU state.
+pub const MAGIC: [u8; 8] = *b"ARM26FMS";
+/// Format version of the payload.
+pub const VERSION: u32 = 2;
 
-/// A saved FMU state, behind an `fmi2FMUstate` pointer.
-pub struct Snapshot {
-    /// Guard against foreign pointers.
-    pub magic: u64,
-    /// The saved part of the instance.
-    pub core: Core,
-}
-
-/// `Snapshot::magic` of a live snapshot.
-pub const SNAPSHOT_MAGIC: u64 = 0x4152_4d32_3653_5441; // "ARM26STA"
-
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
-
-fn state_code(s: State) -> u8 {
-    match s {
-        State::Instantiated => 0,
-        State::InitializationMode => 1,
-        State::StepComplete => 2,
-        State::StepFailed => 3,
-        State::Terminated => 4,
-        State::Fatal => 5,
-    }
-}
-
-fn state_from(c: u8) -> Option<State> {
-    Some(match c {
-        0 => State::Instantiated,
-        1 => State::InitializationMode,
-        2 => State::StepComplete,
-        3 => State::StepFailed,
-        4 => State::Terminated,
-        _ => return None,
-    })
-}
-
-/// Serializes a core.
-pub fn serialize(core: &Core, tables: &Tables) -> Vec<u8> {
-    let mut p = Vec::new();
+/// Appends the payload of `core` to `p`.
+pub fn serialize(core: &Core, tables: &Tables, p: &mut Vec<u8>) {
     let f = |p: &mut Vec<u8>, v: f64| p.extend_from_slice(&v.to_le_bytes());
-    p.push(state_code(core.state));
-    f(&mut p, core.start_time);
+    f(p, core.start_time);
     p.push(u8::from(core.stop_time.is_some()));
-    f(&mut p, core.stop_time.unwrap_or(0.0));
+    f(p, core.stop_time.unwrap_or(0.0));
     let mut cfg = core.config.clone();
     for var in settings(tables) {
         f(
-            &mut p,
+            p,
             variables::read_setting(var, &mut cfg, &core.inputs).unwrap_or(f64::NAN),
         );
     }
@@ -79,11 +39,11 @@ pub fn serialize(core: &Core, tables: &Tables) -> Vec<u8> {
         Some(sim) => {
             p.push(1);
             let s = sim.save();
-            f(&mut p, s.t);
+            f(p, s.t);
             for v in s.x {
-                f(&mut p, v);
+                f(p, v);
             }
-            f(&mut p, s.h);
+            f(p, s.h);
             for n in [
                 s.stats.rhs,
                 s.stats.steps,
@@ -95,13 +55,6 @@ pub fn serialize(core: &Core, tables: &Tables) -> Vec<u8> {
             }
         }
     }
-    let mut out = Vec::with_capacity(p.len() + 28);
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&VERSION.to_le_bytes());
-    out.extend_from_slice(&(p.len() as u64).to_le_bytes());
-    out.extend_from_slice(&p);
-    out.extend_from_slice(&fnv1a(&p).to_le_bytes());
-    out
 }
 
 /// Parameters and inputs, the variables a snapshot stores.
@@ -123,7 +76,7 @@ impl Reader<'_> {
             .at
             .checked_add(n)
             .filter(|&e| e <= self.b.len())
-            .ok_or_else(|| FmiError::error("serialized FMU state is truncated"))?;
+            .ok_or_else(|| FmiError::error("truncated"))?;
         let s = &self.b[self.at..end];
         self.at = end;
         Ok(s)
@@ -141,36 +94,11 @@ impl Reader<'_> {
     }
 }
 
-/// Rebuilds a core from serialized bytes.
-pub fn deserialize(bytes: &[u8], tables: &Tables) -> Result<Core, FmiError> {
-    let bad = |what: &str| FmiError::error(format!("serialized FMU state rejected: {what}"));
-    if bytes.len() < 28 || &bytes[..8] != MAGIC {
-        return Err(bad("not an Arm26 FMU state (magic)"));
-    }
-    let version = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
-    if version != VERSION {
-        return Err(bad(&format!(
-            "format version {version}, expected {VERSION}"
-        )));
-    }
-    let mut len = [0u8; 8];
-    len.copy_from_slice(&bytes[12..20]);
-    let len = u64::from_le_bytes(len);
-    if len != (bytes.len() - 28) as u64 {
-        return Err(bad(&format!(
-            "payload length {len} does not match the buffer ({} bytes)",
-            bytes.len()
-        )));
-    }
-    let payload = &bytes[20..bytes.len() - 8];
-    let mut sum = [0u8; 8];
-    sum.copy_from_slice(&bytes[bytes.len() - 8..]);
-    if u64::from_le_bytes(sum) != fnv1a(payload) {
-        return Err(bad("checksum mismatch (corrupt buffer)"));
-    }
+/// Rebuilds a core from a payload; the error says why it is refused.
+pub fn deserialize(payload: &[u8], tables: &Tables) -> Result<Core, FmiError> {
+    let bad = |what: &str| FmiError::error(what.to_owned());
     let mut r = Reader { b: payload, at: 0 };
     let mut core = Core::new(tables);
-    core.state = state_from(r.u8()?).ok_or_else(|| bad("unknown FMI state"))?;
     core.start_time = r.f64()?;
     let has_stop = r.u8()? != 0;
     let stop = r.f64()?;

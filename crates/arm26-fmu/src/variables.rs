@@ -14,7 +14,7 @@
 //! pins the shared table for the rest of the process, so no FMU entry point may call it.
 
 use super::vr::*;
-use crate::model::{
+use arm26_model::model::{
     ActivationParams, ArmParams, Evaluation, MtuParams, MuscleState, JOINT_NAMES, MUSCLE_NAMES,
     N_ELLIPSES, N_JOINTS, N_MUSCLES,
 };
@@ -37,8 +37,8 @@ impl Default for Config {
     fn default() -> Self {
         Self {
             params: ArmParams::default(),
-            tolerance: crate::solver::Control::default().rtol,
-            initial_angles: crate::reference::initial_angles(),
+            tolerance: arm26_model::solver::Control::default().rtol,
+            initial_angles: arm26_model::reference::initial_angles(),
             initial_velocities: [0.0; N_JOINTS],
         }
     }
@@ -231,7 +231,7 @@ pub const INPUT_RANGES: [(f64, f64); 3] = [(-1e3, 1e3), (-100.0, 100.0), (-10.0,
 const MAX_GRAVITY: f64 = 100.0;
 
 /// Bound of the initial joint velocities [rad/s] (a tenth of the runaway bound
-/// [`crate::fmi2::instance::MAX_JOINT_SPEED`]).
+/// [`crate::instance::MAX_JOINT_SPEED`]).
 const MAX_INITIAL_SPEED: f64 = 100.0;
 
 /// Declared ranges (min, max) of the MTU parameters, in [`MTU_FIELDS`] order: a factor of
@@ -416,7 +416,7 @@ const JOINT_OUTPUTS: [JointOut; 7] = [
         "constraint_force",
         "magnitude of the joint constraint force",
         "N",
-        |e, j| crate::model::skeleton::norm(e.constraint_force[j]),
+        |e, j| arm26_model::model::skeleton::norm(e.constraint_force[j]),
     ),
 ];
 
@@ -587,7 +587,7 @@ fn build() -> Vec<Variable> {
             Access::Input(InputSlot::Stimulation(i)),
         )
         .range(Some(0.0), Some(1.0));
-        x.start = Some(crate::reference::PHASES[0][i]);
+        x.start = Some(arm26_model::reference::PHASES[0][i]);
         v.push(x);
     }
     for (base, field, desc, unit, (lo, hi)) in joint_inputs {
@@ -1000,7 +1000,7 @@ pub fn table() -> &'static [Variable] {
 pub fn read_setting(
     var: &Variable,
     cfg: &mut Config,
-    inputs: &crate::model::Inputs,
+    inputs: &arm26_model::model::Inputs,
 ) -> Option<f64> {
     Some(match var.access {
         Access::Config(f) => *f(cfg),
@@ -1027,7 +1027,7 @@ pub fn read_output(var: &Variable, ev: &Evaluation) -> Option<f64> {
             match c {
                 0 => v[0],
                 1 => v[1],
-                _ => crate::model::skeleton::norm(v),
+                _ => arm26_model::model::skeleton::norm(v),
             }
         }
         _ => return None,

@@ -1,35 +1,18 @@
-//! One FMU instance: the configuration and inputs set by the master, the running
-//! simulation, and the FMI state. Safe Rust; `exports.rs` calls in here after the state
-//! machine and pointer checks. Every refusal leaves the instance unchanged and returns an
-//! [`FmiError`] whose text goes to the host's log.
+//! One FMU instance: the configuration and inputs set by the master and the running
+//! simulation. Safe Rust; the export crate calls in here (through the [`Slave`]
+//! implementation in `lib.rs`) after the state machine and pointer checks. Every refusal
+//! leaves the instance unchanged and returns an [`FmiError`] whose text goes to the host's
+//! log.
+//!
+//! [`Slave`]: fmi2_export::Slave
 
-use super::ffi::{fmi2Status, FMI2_ERROR, FMI2_OK, FMI2_WARNING};
-use super::logger::{Category, Logger};
-use super::state_machine::State;
-use super::variables::{self, Access, Causality, Config, InputSlot, Tables, Type, Variable};
-use super::vr::ARM26_VR_TOLERANCE;
-use crate::model::{state, Arm26, Evaluation, Inputs, JOINT_NAMES, N_JOINTS};
-use crate::simulation::{InitialConditions, SavedState, Simulation};
-use crate::solver::Control;
+use crate::variables::{self, Access, Causality, Config, InputSlot, Tables, Type, Variable};
+use crate::vr::ARM26_VR_TOLERANCE;
+use fmi2_export::{Category, FmiError, FmiResult, Logger, State, FMI2_OK, FMI2_WARNING};
+use arm26_model::model::{state, Arm26, Evaluation, Inputs, JOINT_NAMES, N_JOINTS};
+use arm26_model::simulation::{InitialConditions, SavedState, Simulation};
+use arm26_model::solver::Control;
 use std::sync::Arc;
-
-/// A refused call: the status to return and the log text.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FmiError {
-    /// fmi2Error or fmi2Discard.
-    pub status: fmi2Status,
-    /// Text for the log.
-    pub message: String,
-}
-
-impl FmiError {
-    pub(crate) fn error(message: impl Into<String>) -> Self {
-        Self {
-            status: FMI2_ERROR,
-            message: message.into(),
-        }
-    }
-}
 
 /// Bound of the joint speeds [rad/s] after every communication step (and in a restored FMU
 /// state): 1000 rad/s is 160 turns per second, 20–50 times the fastest human arm
@@ -99,8 +82,6 @@ pub fn check_times(start: f64, stop: Option<f64>) -> Result<(), FmiError> {
 /// The part of an instance that an FMU state saves.
 #[derive(Debug, Clone)]
 pub struct Core {
-    /// The FMI state.
-    pub state: State,
     /// Parameters.
     pub config: Config,
     /// Inputs as last set (stimulations clamped).
@@ -119,12 +100,11 @@ impl Core {
     pub fn new(tables: &Tables) -> Self {
         let stimulation = core::array::from_fn(|i| {
             tables
-                .lookup(super::vr::ARM26_VR_STIMULATION + i as u32, Type::Real)
+                .lookup(crate::vr::ARM26_VR_STIMULATION + i as u32, Type::Real)
                 .and_then(|v| v.start)
                 .unwrap_or(0.0)
         });
         Self {
-            state: State::Instantiated,
             config: Config::default(),
             inputs: Inputs {
                 stimulation,
@@ -182,12 +162,9 @@ impl Core {
     }
 }
 
-/// An instance as the host sees it.
+/// An instance: what the export crate's instance box holds besides the FMI state and the
+/// logger.
 pub struct Instance {
-    /// Guard against foreign pointers.
-    pub magic: u64,
-    /// The host's logger.
-    pub logger: Logger,
     /// Saved by FMU states.
     pub core: Core,
     /// The evaluation of the current state and inputs, until either changes.
@@ -199,31 +176,14 @@ pub struct Instance {
     pub tables: Arc<Tables>,
 }
 
-/// `Instance::magic` of a live instance.
-pub const MAGIC: u64 = 0x4152_4d32_3646_4d55; // "ARM26FMU"
-
 impl Instance {
     /// A new instance.
-    pub fn new(tables: Arc<Tables>, logger: Logger, panic_in_do_step: bool) -> Self {
+    pub fn new(tables: Arc<Tables>, panic_in_do_step: bool) -> Self {
         Self {
-            magic: MAGIC,
-            logger,
             core: Core::new(&tables),
             cache: None,
             panic_in_do_step,
             tables,
-        }
-    }
-
-    /// Logs an error or warning returned by a call and gives its status.
-    pub fn report(&self, call: &str, r: Result<fmi2Status, FmiError>) -> fmi2Status {
-        match r {
-            Ok(s) => s,
-            Err(e) => {
-                self.logger
-                    .log(e.status, Category::Error, &format!("{call}: {}", e.message));
-                e.status
-            }
         }
     }
 
@@ -236,10 +196,11 @@ impl Instance {
     /// fmi2SetupExperiment.
     pub fn setup_experiment(
         &mut self,
+        logger: &Logger,
         tol: Option<f64>,
         start: f64,
         stop: Option<f64>,
-    ) -> Result<fmi2Status, FmiError> {
+    ) -> FmiResult {
         check_times(start, stop)?;
         let mut warning = None;
         let mut tolerance = self.core.config.tolerance;
@@ -269,7 +230,7 @@ impl Instance {
         self.cache = None;
         match warning {
             Some(w) => {
-                self.logger.log(FMI2_WARNING, Category::Warning, &w);
+                logger.log(FMI2_WARNING, Category::Warning, &w);
                 Ok(FMI2_WARNING)
             }
             None => Ok(FMI2_OK),
@@ -277,33 +238,38 @@ impl Instance {
     }
 
     /// fmi2ExitInitializationMode: the initial state from parameters and inputs.
-    pub fn exit_initialization(&mut self) -> Result<fmi2Status, FmiError> {
+    pub fn exit_initialization(&mut self) -> FmiResult {
         let sim = self.core.ensure_sim()?;
         let ev = sim.evaluate();
         check_physical(sim, &ev, &self.tables).map_err(|e| {
             FmiError::error(format!("the initial state at t = {} s: {e}", sim.time()))
         })?;
         self.cache = Some(ev);
-        self.core.state = State::StepComplete;
         Ok(FMI2_OK)
     }
 
     /// fmi2SetReal / fmi2SetBoolean for one variable.
-    pub fn set(&mut self, vr: u32, ty: Type, value: f64) -> Result<fmi2Status, FmiError> {
+    pub fn set(
+        &mut self,
+        state: State,
+        logger: &Logger,
+        vr: u32,
+        ty: Type,
+        value: f64,
+    ) -> FmiResult {
         // `var` borrows `self.tables`: the setters get the fields they change
         let Some(var) = self.tables.lookup(vr, ty) else {
             return Err(FmiError::error(format!(
                 "unknown {ty:?} value reference {vr}"
             )));
         };
-        let state = self.core.state;
         let status = match var.causality {
             Causality::Parameter
                 if matches!(state, State::Instantiated | State::InitializationMode) =>
             {
                 self.core.set_parameter(var, value)
             }
-            Causality::Input => self.core.set_input(var, value, &self.logger),
+            Causality::Input => self.core.set_input(state, var, value, logger),
             Causality::Parameter => Err(FmiError::error(format!(
                 "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
                 var.name
@@ -367,7 +333,7 @@ impl Core {
     }
 
     /// Takes a parameter value (the caller drops the cached evaluation).
-    fn set_parameter(&mut self, var: &Variable, value: f64) -> Result<fmi2Status, FmiError> {
+    fn set_parameter(&mut self, var: &Variable, value: f64) -> FmiResult {
         if !matches!(
             var.access,
             Access::Config(_) | Access::Mtu(..) | Access::Activation(..) | Access::Flag(_)
@@ -392,10 +358,11 @@ impl Core {
     /// stimulation is a warning in `logger`.
     fn set_input(
         &mut self,
+        state: State,
         var: &Variable,
         value: f64,
         logger: &Logger,
-    ) -> Result<fmi2Status, FmiError> {
+    ) -> FmiResult {
         let Access::Input(_) = var.access else {
             return Err(FmiError::error(format!("{} is not an input", var.name)));
         };
@@ -419,7 +386,7 @@ impl Core {
         if let Some(sim) = self
             .sim
             .as_mut()
-            .filter(|_| self.state == State::StepComplete)
+            .filter(|_| state == State::StepComplete)
         {
             sim.set_inputs(&inputs)
                 .map_err(|e| FmiError::error(format!("{} = {value} refused: {e}", var.name)))?;
@@ -478,7 +445,7 @@ impl Instance {
     }
 
     /// fmi2DoStep.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<fmi2Status, FmiError> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
         if !(h.is_finite() && h > 0.0) {
             return Err(FmiError::error(format!(
                 "communicationStepSize = {h} must be finite and > 0"
@@ -514,20 +481,15 @@ impl Instance {
                     }
                     Err(what) => {
                         let at = sim.time();
-                        let kept = sim.restore(&before).map_err(|e| {
-                            FmiError::error(format!("the state before the step: {e}"))
-                        });
-                        self.core.state = State::StepFailed;
-                        kept?;
+                        sim.restore(&before).map_err(|e| {
+                            FmiError::step_failed(format!("the state before the step: {e}"))
+                        })?;
                         format!("at t = {at} s {what}")
                     }
                 }
             }
-            Err(e) => {
-                self.core.state = State::StepFailed;
-                e.to_string()
-            }
+            Err(e) => e.to_string(),
         };
-        Err(FmiError::error(format!("step from t = {now} s by {h} s failed: {cause}; the state at t = {now} s is kept (fmi2GetFMUstate)")))
+        Err(FmiError::step_failed(format!("step from t = {now} s by {h} s failed: {cause}; the state at t = {now} s is kept (fmi2GetFMUstate)")))
     }
 }
