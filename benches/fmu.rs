@@ -7,7 +7,9 @@
 
 mod support;
 
-use arm26::fmi2::vr::*;
+#[path = "../crates/arm26-fmu/src/vr.rs"]
+mod vr;
+use vr::*;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;
 use arm26::simulation::Simulation;

@@ -21,8 +21,8 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use arm26::fmi2::variables::{table, Causality, Type};
-use arm26::fmi2::vr::*;
+use common::{table, Causality, Type};
+use common::vr::*;
 use arm26::master::{Fmu, Instance};
 use arm26::reference;
 use std::sync::Arc;

@@ -23,8 +23,8 @@
 //! The figures printed by each test (`--nocapture`) are those of the README's table.
 
 mod common;
-use arm26::fmi2::variables::{table, Causality, Type};
-use arm26::fmi2::vr::*;
+use common::{table, Causality, Type};
+use common::vr::*;
 use arm26::master::{ImportError, Instance};
 use arm26::model::{ArmParams, N_MUSCLES};
 use arm26::reference;

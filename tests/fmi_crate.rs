@@ -28,7 +28,7 @@ fn the_fmi_crate_imports_the_fmu_and_reproduces_the_native_run() {
     let import =
         fmi::import::from_path::<Fmi2Import>(common::fmu_path()).unwrap_or_else(|e| panic!("{e}"));
     let md = import.model_description();
-    assert_eq!(md.guid, arm26::fmi2::guid());
+    assert_eq!(md.guid, common::guid());
     let vr = |n: &str| {
         md.model_variables
             .variables

@@ -3,7 +3,7 @@
 //! and the host process survives.
 
 mod common;
-use arm26::fmi2::vr::*;
+use common::vr::*;
 use arm26::master::importer::RawCall;
 use arm26::master::{ImportError, Instance, Instantiate, Success};
 
@@ -41,9 +41,9 @@ fn expect_error(r: Result<Success, ImportError>, mentions: &str) {
 }
 
 fn outputs(i: &mut Instance) -> Vec<f64> {
-    let vrs: Vec<u32> = arm26::fmi2::variables::table()
+    let vrs: Vec<u32> = common::table()
         .iter()
-        .filter(|v| v.ty == arm26::fmi2::variables::Type::Real)
+        .filter(|v| v.ty == common::Type::Real)
         .map(|v| v.vr)
         .collect();
     let mut out = vec![0.0; vrs.len()];

@@ -1,104 +1,9 @@
-//! The packaged FMU: committed modelDescription.xml equals the variable table's, the XML is
-//! consistent, the archive has the required entries, and the binary exports exactly the 34
-//! FMI 2.0 CS functions and depends on system libraries only.
+//! The packaged FMU: the archive has the required entries (the committed description and
+//! page, which the arm26-fmu crate's tests check against the variable table), and the
+//! binary exports exactly the 34 FMI 2.0 CS functions and depends on system libraries only.
 
 mod common;
-use arm26::fmi2::model_description::parse;
-use arm26::fmi2::variables::{table, Causality};
 use std::io::Read;
-
-#[test]
-fn committed_model_description_matches_the_variable_table() {
-    let committed = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/fmu/modelDescription.xml"
-    ))
-    .expect("fmu/modelDescription.xml");
-    let generated = arm26::fmi2::model_description_xml();
-    assert!(
-        committed == generated,
-        "fmu/modelDescription.xml drifted from the variable table; regenerate with\n  cargo run --release --bin arm26-fmu -- --write-description fmu/modelDescription.xml"
-    );
-}
-
-#[test]
-fn model_structure_lists_every_output_with_its_index() {
-    let md = parse(&arm26::fmi2::model_description_xml()).expect("parse");
-    assert_eq!(md.guid, arm26::fmi2::guid());
-    assert_eq!(md.co_simulation.model_identifier, "Arm26");
-    let vars = &md.model_variables.variables;
-    assert_eq!(vars.len(), table().len());
-    let outputs: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == "output")
-        .map(|(k, _)| k + 1)
-        .collect();
-    let listed: Vec<usize> = md
-        .model_structure
-        .outputs
-        .unknowns
-        .iter()
-        .map(|u| u.index)
-        .collect();
-    assert_eq!(
-        listed, outputs,
-        "Outputs must list every output, 1-based, in order"
-    );
-    let initial: Vec<usize> = md
-        .model_structure
-        .initial_unknowns
-        .unknowns
-        .iter()
-        .map(|u| u.index)
-        .collect();
-    assert_eq!(initial, outputs, "InitialUnknowns: every calculated output");
-    // direct feedthrough only from inputs
-    for u in &md.model_structure.outputs.unknowns {
-        for d in u.dependencies.as_deref().unwrap_or("").split_whitespace() {
-            let k: usize = d.parse().expect("index");
-            assert_eq!(
-                vars[k - 1].causality,
-                "input",
-                "{} depends on non-input {}",
-                vars[u.index - 1].name,
-                vars[k - 1].name
-            );
-        }
-    }
-    let acc = vars
-        .iter()
-        .position(|v| v.name == "elbow.acceleration")
-        .expect("acc")
-        + 1;
-    let acc_deps = md
-        .model_structure
-        .outputs
-        .unknowns
-        .iter()
-        .find(|u| u.index == acc)
-        .and_then(|u| u.dependencies.clone())
-        .unwrap_or_default();
-    assert_eq!(
-        acc_deps.split_whitespace().count(),
-        6,
-        "acceleration depends on the six joint inputs"
-    );
-    // every table variable appears with its vr and causality
-    for (v, x) in table().iter().zip(vars) {
-        assert_eq!(
-            (v.vr, v.name.as_str()),
-            (x.value_reference, x.name.as_str())
-        );
-        let c = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Independent => "independent",
-        };
-        assert_eq!(c, x.causality, "{}", v.name);
-    }
-}
 
 #[test]
 fn the_archive_holds_description_binary_and_documentation() {
@@ -119,7 +24,7 @@ fn the_archive_holds_description_binary_and_documentation() {
         .expect("entry")
         .read_to_string(&mut xml)
         .expect("read");
-    assert_eq!(xml, arm26::fmi2::model_description_xml());
+    assert_eq!(xml, arm26::master::package::MODEL_DESCRIPTION);
     let mut html = String::new();
     zip.by_name("documentation/index.html")
         .expect("doc")

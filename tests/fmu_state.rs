@@ -4,7 +4,7 @@
 //! native `Simulation` exactly.
 
 mod common;
-use arm26::fmi2::vr::*;
+use common::vr::*;
 use arm26::master::Instance;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;

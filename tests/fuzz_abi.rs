@@ -32,7 +32,7 @@
 mod common;
 mod fuzz;
 
-use arm26::fmi2::ffi::*;
+use fmi2_export::ffi::*;
 use fuzz::api::{CallbackChoice, Host, Loaded};
 use fuzz::driver::{Config, Fuzzer, Stats};
 use fuzz::model::Model;
@@ -246,7 +246,7 @@ fn corpus_is_refused() {
     let guid = std::ffi::CString::new(t.model.guid.clone()).expect("guid");
     // SAFETY: valid strings and callbacks that outlive the instance
     let c = unsafe {
-        (api.instantiate)(
+        (api.fmi2Instantiate)(
             name.as_ptr(),
             FMI2_COSIMULATION,
             guid.as_ptr(),
@@ -258,9 +258,9 @@ fn corpus_is_refused() {
     };
     assert!(!c.is_null());
     let steps: [(&str, unsafe extern "C" fn(fmi2Component) -> fmi2Status); 3] = [
-        ("Instantiated", api.reset),
-        ("InitializationMode", api.enter_initialization_mode),
-        ("StepComplete", api.exit_initialization_mode),
+        ("Instantiated", api.fmi2Reset),
+        ("InitializationMode", api.fmi2EnterInitializationMode),
+        ("StepComplete", api.fmi2ExitInitializationMode),
     ];
     for (state, step) in steps {
         // SAFETY: a live instance
@@ -271,7 +271,7 @@ fn corpus_is_refused() {
             let bytes = bytes.clone().into_boxed_slice();
             // SAFETY: exactly bytes.len() readable bytes, a valid out-pointer
             let status = unsafe {
-                (api.deserialize_fmu_state)(
+                (api.fmi2DeSerializeFMUstate)(
                     c,
                     bytes.as_ptr() as *const fmi2Byte,
                     bytes.len(),
@@ -290,12 +290,12 @@ fn corpus_is_refused() {
                 );
             } else if status == FMI2_OK {
                 // SAFETY: a state just returned, freed once
-                unsafe { (api.free_fmu_state)(c, &mut s) };
+                unsafe { (api.fmi2FreeFMUstate)(c, &mut s) };
             }
         }
     }
     // SAFETY: freed once
-    unsafe { (api.free_instance)(c) };
+    unsafe { (api.fmi2FreeInstance)(c) };
 }
 
 /// With ARM26_FUZZ_STRICT the known deviations are failures, but the deliberate ones: the
@@ -353,7 +353,7 @@ fn regenerate_corpus() {
     let guid = std::ffi::CString::new(t.model.guid.clone()).expect("guid");
     // SAFETY: as in corpus_is_refused
     let c = unsafe {
-        (api.instantiate)(
+        (api.fmi2Instantiate)(
             c"corpus".as_ptr(),
             FMI2_COSIMULATION,
             guid.as_ptr(),
@@ -368,18 +368,18 @@ fn regenerate_corpus() {
     let mut size = 0usize;
     // SAFETY: a live instance, valid out-pointers, a buffer of `size` bytes
     let valid = unsafe {
-        assert_eq!((api.enter_initialization_mode)(c), FMI2_OK);
-        assert_eq!((api.exit_initialization_mode)(c), FMI2_OK);
-        assert_eq!((api.do_step)(c, 0.0, 0.01, FMI2_TRUE), FMI2_OK);
-        assert_eq!((api.get_fmu_state)(c, &mut s), FMI2_OK);
-        assert_eq!((api.serialized_fmu_state_size)(c, s, &mut size), FMI2_OK);
+        assert_eq!((api.fmi2EnterInitializationMode)(c), FMI2_OK);
+        assert_eq!((api.fmi2ExitInitializationMode)(c), FMI2_OK);
+        assert_eq!((api.fmi2DoStep)(c, 0.0, 0.01, FMI2_TRUE), FMI2_OK);
+        assert_eq!((api.fmi2GetFMUstate)(c, &mut s), FMI2_OK);
+        assert_eq!((api.fmi2SerializedFMUstateSize)(c, s, &mut size), FMI2_OK);
         let mut buf = vec![0u8; size];
         assert_eq!(
-            (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size),
+            (api.fmi2SerializeFMUstate)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size),
             FMI2_OK
         );
-        (api.free_fmu_state)(c, &mut s);
-        (api.free_instance)(c);
+        (api.fmi2FreeFMUstate)(c, &mut s);
+        (api.fmi2FreeInstance)(c);
         buf
     };
     let fnv = |b: &[u8]| {

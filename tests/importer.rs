@@ -22,7 +22,7 @@ fn archive(name: &str, f: impl FnOnce(&mut zip::ZipWriter<std::fs::File>)) -> Pa
     let mut z = zip::ZipWriter::new(std::fs::File::create(&path).expect("create"));
     let o = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", o).expect("entry");
-    z.write_all(arm26::fmi2::model_description_xml().as_bytes())
+    z.write_all(arm26::master::package::MODEL_DESCRIPTION.as_bytes())
         .expect("write");
     f(&mut z);
     z.finish().expect("finish");

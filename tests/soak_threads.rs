@@ -17,8 +17,8 @@
 //! here: it moves with page reuse and other tests' threads; the bench reports it.
 
 mod common;
-use arm26::fmi2::variables::{table, Causality, Type};
-use arm26::fmi2::vr::*;
+use common::{table, Causality, Type};
+use common::vr::*;
 use arm26::master::{Fmu, Instance};
 use arm26::reference;
 use std::sync::{Arc, Mutex};

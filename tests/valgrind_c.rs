@@ -18,7 +18,7 @@
 //! and say so.
 
 mod common;
-use arm26::fmi2::vr::*;
+use common::vr::*;
 use common::c_build;
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -116,11 +116,11 @@ fn rust_side_payload() {
     let path = std::env::var_os(PAYLOAD_FMU).map_or_else(common::fmu_path, PathBuf::from);
     let fmu = arm26::master::Fmu::load(path).expect("load");
     let stim: Vec<u32> = (0..6).map(|k| ARM26_VR_STIMULATION + k).collect();
-    let outs: Vec<u32> = arm26::fmi2::variables::table()
+    let outs: Vec<u32> = common::table()
         .iter()
         .filter(|v| {
-            v.causality == arm26::fmi2::variables::Causality::Output
-                && v.ty == arm26::fmi2::variables::Type::Real
+            v.causality == common::Causality::Output
+                && v.ty == common::Type::Real
         })
         .map(|v| v.vr)
         .collect();

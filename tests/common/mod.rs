@@ -113,3 +113,55 @@ pub fn ready(fmu: &std::sync::Arc<arm26::master::Fmu>, name: &str) -> arm26::mas
     i.exit_initialization_mode().expect("exit");
     i
 }
+
+/// The value references of `Arm26.fmu`: the FMU crate's own table of constants (the one
+/// source that `include/arm26.h` is generated from).
+#[path = "../../crates/arm26-fmu/src/vr.rs"]
+pub mod vr;
+
+pub use arm26::master::description::VarType as Type;
+
+/// The causality of a variable as `fmu/modelDescription.xml` declares it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Independent,
+}
+
+/// One variable of the committed `fmu/modelDescription.xml` (the one packaged in the FMU).
+#[derive(Debug, Clone)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub causality: Causality,
+    pub ty: Type,
+}
+
+/// The variables of the committed `fmu/modelDescription.xml`, in index order.
+pub fn table() -> Vec<Variable> {
+    let md = arm26::master::description::parse(arm26::master::package::MODEL_DESCRIPTION)
+        .expect("fmu/modelDescription.xml parses");
+    md.model_variables
+        .variables
+        .iter()
+        .map(|v| Variable {
+            name: v.name.clone(),
+            vr: v.value_reference,
+            causality: match v.causality.as_deref() {
+                Some("parameter") => Causality::Parameter,
+                Some("input") => Causality::Input,
+                Some("independent") => Causality::Independent,
+                Some("output") => Causality::Output,
+                other => panic!("{}: causality {other:?}", v.name),
+            },
+            ty: v.var_type().expect("a typed variable"),
+        })
+        .collect()
+}
+
+/// The GUID of the committed `fmu/modelDescription.xml`.
+pub fn guid() -> String {
+    arm26::master::package::guid().expect("fmu/modelDescription.xml parses")
+}

@@ -4,70 +4,17 @@
 //! (`src/master/logger.c`) collecting messages per instance, counting allocators, and a
 //! stepFinished callback that must never be called (steps are synchronous).
 
-use arm26::fmi2::ffi::*;
+use fmi2_export::ffi::*;
 use arm26::master::log::{arm26_master_logger, LogEnv, LogMessage};
 use std::ffi::{c_char, c_void};
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-type Vr = fmi2ValueReference;
+/// The 34 FMI 2.0 CS functions of a loaded binary (the export crate's one table).
+pub type Api = fmi2_export::Fmi2Functions;
 
-macro_rules! api {
-    ($($field:ident : $sym:literal => $ty:ty),* $(,)?) => {
-        /// The FMI 2.0 CS functions of a loaded binary.
-        pub struct Api { $(pub $field: $ty),* }
-        impl Api {
-            fn resolve(lib: &libloading::Library) -> Self {
-                // SAFETY: each symbol has the signature of the official fmi2FunctionTypes.h
-                // typedef; the pointers stay valid while the library is loaded (Loaded
-                // keeps it)
-                unsafe {
-                    Self { $($field: *lib.get::<$ty>(concat!($sym, "\0").as_bytes())
-                        .unwrap_or_else(|e| panic!("{} missing: {e}", $sym))),* }
-                }
-            }
-        }
-        /// Number of functions resolved.
-        pub const N_FUNCTIONS: usize = [$($sym),*].len();
-    };
-}
-
-api! {
-    get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> *const c_char,
-    get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> *const c_char,
-    set_debug_logging: "fmi2SetDebugLogging" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
-    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
-    free_instance: "fmi2FreeInstance" => unsafe extern "C" fn(fmi2Component),
-    setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
-    enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    exit_initialization_mode: "fmi2ExitInitializationMode" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    terminate: "fmi2Terminate" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    reset: "fmi2Reset" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    get_real: "fmi2GetReal" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Real) -> fmi2Status,
-    get_integer: "fmi2GetInteger" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Integer) -> fmi2Status,
-    get_boolean: "fmi2GetBoolean" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2Boolean) -> fmi2Status,
-    get_string: "fmi2GetString" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *mut fmi2String) -> fmi2Status,
-    set_real: "fmi2SetReal" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Real) -> fmi2Status,
-    set_integer: "fmi2SetInteger" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer) -> fmi2Status,
-    set_boolean: "fmi2SetBoolean" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Boolean) -> fmi2Status,
-    set_string: "fmi2SetString" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2String) -> fmi2Status,
-    get_fmu_state: "fmi2GetFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    set_fmu_state: "fmi2SetFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
-    free_fmu_state: "fmi2FreeFMUstate" => unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
-    serialize_fmu_state: "fmi2SerializeFMUstate" => unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
-    get_directional_derivative: "fmi2GetDirectionalDerivative" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const Vr, usize, *const fmi2Real, *mut fmi2Real) -> fmi2Status,
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer, *const fmi2Real) -> fmi2Status,
-    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => unsafe extern "C" fn(fmi2Component, *const Vr, usize, *const fmi2Integer, *mut fmi2Real) -> fmi2Status,
-    do_step: "fmi2DoStep" => unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
-    cancel_step: "fmi2CancelStep" => unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    get_status: "fmi2GetStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
-    get_real_status: "fmi2GetRealStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status,
-    get_integer_status: "fmi2GetIntegerStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status,
-    get_boolean_status: "fmi2GetBooleanStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status,
-    get_string_status: "fmi2GetStringStatus" => unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
-}
+/// Number of functions resolved.
+pub const N_FUNCTIONS: usize = fmi2_export::functions::NAMES.len();
 
 /// The binary of an unpacked FMU, loaded once more by its path (same handle as the
 /// importer's: dlopen counts references).
@@ -86,7 +33,17 @@ impl Loaded {
         // SAFETY: the FMU binary is the code under test, built from this repository
         let lib = unsafe { libloading::Library::new(&so) }
             .unwrap_or_else(|e| panic!("load {}: {e}", so.display()));
-        let api = Api::resolve(&lib);
+        // SAFETY: each symbol is looked up by its FMI 2.0 name and used with the signature
+        // of the export crate's table; the pointers stay valid while `lib` is loaded
+        // (Loaded keeps it)
+        let api = unsafe {
+            Api::load(|name| {
+                lib.get::<*const c_void>(name.to_bytes_with_nul())
+                    .ok()
+                    .map(|s| *s)
+            })
+        }
+        .unwrap_or_else(|missing| panic!("{missing} missing from {}", so.display()));
         Self { api, _lib: lib }
     }
 }

@@ -28,7 +28,7 @@ use super::oracle::{
     OK, WARNING,
 };
 use super::rng::Rng;
-use arm26::fmi2::ffi::*;
+use fmi2_export::ffi::*;
 use arm26::master::log::LogMessage;
 use std::collections::{BTreeMap, VecDeque};
 use std::ffi::{c_char, CStr, CString};
@@ -992,9 +992,9 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: no arguments; the result is a static string of the library
         let p = unsafe {
             if f == Func::GetVersion {
-                (self.api.get_version)()
+                (self.api.fmi2GetVersion)()
             } else {
-                (self.api.get_types_platform)()
+                (self.api.fmi2GetTypesPlatform)()
             }
         };
         let s = (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
@@ -1017,14 +1017,14 @@ impl<'a> Fuzzer<'a> {
             match f {
                 Func::GetTypesPlatform | Func::GetVersion => return self.platform_strings(f),
                 Func::FreeInstance => {
-                    (self.api.free_instance)(null);
+                    (self.api.fmi2FreeInstance)(null);
                     NONE
                 }
-                Func::DoStep => (self.api.do_step)(null, 0.0, 1e-3, FMI2_TRUE),
+                Func::DoStep => (self.api.fmi2DoStep)(null, 0.0, 1e-3, FMI2_TRUE),
                 _ => {
                     let vr = [self.sets.time];
                     let mut out = [0.0];
-                    (self.api.get_real)(null, vr.as_ptr(), 1, out.as_mut_ptr())
+                    (self.api.fmi2GetReal)(null, vr.as_ptr(), 1, out.as_mut_ptr())
                 }
             }
         };
@@ -1104,7 +1104,7 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: every pointer is NULL or valid for the call; host and name outlive the
         // instance (they are kept in its slot)
         let comp = unsafe {
-            (self.api.instantiate)(
+            (self.api.fmi2Instantiate)(
                 name.as_ref().map_or(std::ptr::null(), |c| c.as_ptr()),
                 ty,
                 guid.as_ref().map_or(std::ptr::null(), |c| c.as_ptr()),
@@ -1162,7 +1162,7 @@ impl<'a> Fuzzer<'a> {
         let pre = self.pre(Some(k), Func::FreeInstance);
         let comp = self.slots[k].comp;
         // SAFETY: comp is live and freed exactly once (the slot goes away below)
-        unsafe { (self.api.free_instance)(comp) };
+        unsafe { (self.api.fmi2FreeInstance)(comp) };
         self.post(&pre, NONE, false, "fmi2FreeInstance()".into());
         self.slots.swap_remove(k);
     }
@@ -1214,7 +1214,7 @@ impl<'a> Fuzzer<'a> {
         };
         let comp = self.slots[k].comp;
         // SAFETY: arr is NULL or points to n valid (possibly NULL) string pointers
-        let status = unsafe { (self.api.set_debug_logging)(comp, on, n, arr) };
+        let status = unsafe { (self.api.fmi2SetDebugLogging)(comp, on, n, arr) };
         let shown: Vec<String> = names
             .iter()
             .map(|c| {
@@ -1277,7 +1277,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: scalars only
         let status =
-            unsafe { (self.api.setup_experiment)(comp, tol_def, tol, start, stop_def, stop) };
+            unsafe { (self.api.fmi2SetupExperiment)(comp, tol_def, tol, start, stop_def, stop) };
         let msgs = self.post(
             &pre,
             status,
@@ -1338,10 +1338,10 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: a live instance
         let status = unsafe {
             match f {
-                Func::EnterInitializationMode => (self.api.enter_initialization_mode)(comp),
-                Func::ExitInitializationMode => (self.api.exit_initialization_mode)(comp),
-                Func::Terminate => (self.api.terminate)(comp),
-                _ => (self.api.reset)(comp),
+                Func::EnterInitializationMode => (self.api.fmi2EnterInitializationMode)(comp),
+                Func::ExitInitializationMode => (self.api.fmi2ExitInitializationMode)(comp),
+                Func::Terminate => (self.api.fmi2Terminate)(comp),
+                _ => (self.api.fmi2Reset)(comp),
             }
         };
         self.post(&pre, status, false, format!("{}()", f.name()));
@@ -1451,7 +1451,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: each array is NULL or has exactly nvr elements
         let status = unsafe {
-            (self.api.get_real)(
+            (self.api.fmi2GetReal)(
                 comp,
                 if null_vr {
                     std::ptr::null()
@@ -1571,7 +1571,7 @@ impl<'a> Fuzzer<'a> {
         let mut out = vec![f64::NAN; vrs.len()];
         // SAFETY: arrays of nvr elements, a live instance
         unsafe {
-            (self.api.get_real)(
+            (self.api.fmi2GetReal)(
                 self.slots[k].comp,
                 vrs.as_ptr(),
                 vrs.len(),
@@ -1623,7 +1623,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: arrays are NULL or have nvr elements
         let status = unsafe {
-            (self.api.get_boolean)(
+            (self.api.fmi2GetBoolean)(
                 comp,
                 vrs.as_ptr(),
                 vrs.len(),
@@ -1676,7 +1676,7 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: arrays have n elements or are NULL
         let status = unsafe {
             if f == Func::GetInteger {
-                (self.api.get_integer)(
+                (self.api.fmi2GetInteger)(
                     comp,
                     vrs.as_ptr(),
                     n,
@@ -1687,7 +1687,7 @@ impl<'a> Fuzzer<'a> {
                     },
                 )
             } else {
-                (self.api.get_string)(
+                (self.api.fmi2GetString)(
                     comp,
                     vrs.as_ptr(),
                     n,
@@ -1822,7 +1822,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: arrays are NULL or have nvr elements
         let status = unsafe {
-            (self.api.set_real)(
+            (self.api.fmi2SetReal)(
                 comp,
                 if null_vr {
                     std::ptr::null()
@@ -1863,7 +1863,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: arrays are NULL or have nvr elements
         let status = unsafe {
-            (self.api.set_boolean)(
+            (self.api.fmi2SetBoolean)(
                 comp,
                 vrs.as_ptr(),
                 vrs.len(),
@@ -2005,9 +2005,9 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: arrays have n elements
         let status = unsafe {
             if f == Func::SetInteger {
-                (self.api.set_integer)(comp, vrs.as_ptr(), n, ints.as_ptr())
+                (self.api.fmi2SetInteger)(comp, vrs.as_ptr(), n, ints.as_ptr())
             } else {
-                (self.api.set_string)(comp, vrs.as_ptr(), n, strs.as_ptr())
+                (self.api.fmi2SetString)(comp, vrs.as_ptr(), n, strs.as_ptr())
             }
         };
         self.post(&pre, status, false, format!("{}({vrs:?})", f.name()));
@@ -2046,7 +2046,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: &mut p is a valid out-pointer; a non-NULL *p is a live state of ours
         let status = unsafe {
-            (self.api.get_fmu_state)(
+            (self.api.fmi2GetFMUstate)(
                 comp,
                 if kind == 2 {
                     std::ptr::null_mut()
@@ -2111,7 +2111,7 @@ impl<'a> Fuzzer<'a> {
         let p = pick.map_or(std::ptr::null_mut(), |i| self.pool[i].ptr);
         let comp = self.slots[k].comp;
         // SAFETY: p is NULL or a live state of ours
-        let status = unsafe { (self.api.set_fmu_state)(comp, p) };
+        let status = unsafe { (self.api.fmi2SetFMUstate)(comp, p) };
         self.post(
             &pre,
             status,
@@ -2165,7 +2165,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: &mut p is valid; *p is NULL or a live state of ours
         let status = unsafe {
-            (self.api.free_fmu_state)(
+            (self.api.fmi2FreeFMUstate)(
                 comp,
                 if kind == 2 {
                     std::ptr::null_mut()
@@ -2216,7 +2216,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: p is NULL or live; &mut size is NULL or valid
         let status = unsafe {
-            (self.api.serialized_fmu_state_size)(
+            (self.api.fmi2SerializedFMUstateSize)(
                 comp,
                 p,
                 if kind == 2 {
@@ -2257,7 +2257,7 @@ impl<'a> Fuzzer<'a> {
             let comp = self.slots[k].comp;
             // SAFETY: NULL state, valid buffer
             let status = unsafe {
-                (self.api.serialize_fmu_state)(
+                (self.api.fmi2SerializeFMUstate)(
                     comp,
                     std::ptr::null_mut(),
                     buf.as_mut_ptr() as *mut fmi2Byte,
@@ -2285,7 +2285,7 @@ impl<'a> Fuzzer<'a> {
             let mut size = 0usize;
             let comp = self.slots[k].comp;
             // SAFETY: live state, valid out-pointer
-            let status = unsafe { (self.api.serialized_fmu_state_size)(comp, p, &mut size) };
+            let status = unsafe { (self.api.fmi2SerializedFMUstateSize)(comp, p, &mut size) };
             self.post(
                 &pre,
                 status,
@@ -2314,7 +2314,7 @@ impl<'a> Fuzzer<'a> {
         };
         let comp = self.slots[k].comp;
         // SAFETY: ptr is NULL or has n bytes
-        let status = unsafe { (self.api.serialize_fmu_state)(comp, p, ptr, n) };
+        let status = unsafe { (self.api.fmi2SerializeFMUstate)(comp, p, ptr, n) };
         self.post(
             &pre,
             status,
@@ -2562,7 +2562,7 @@ impl<'a> Fuzzer<'a> {
         let comp = self.slots[k].comp;
         // SAFETY: the buffer has exactly bytes.len() bytes (or NULL); &mut p is valid or NULL
         let status = unsafe {
-            (self.api.deserialize_fmu_state)(
+            (self.api.fmi2DeSerializeFMUstate)(
                 comp,
                 if kind == 2 {
                     std::ptr::null()
@@ -2671,7 +2671,7 @@ impl<'a> Fuzzer<'a> {
         let pre = self.pre(Some(k), Func::FreeFmuState);
         let comp = self.slots[k].comp;
         // SAFETY: p is a live state of ours
-        let status = unsafe { (self.api.free_fmu_state)(comp, &mut p) };
+        let status = unsafe { (self.api.fmi2FreeFMUstate)(comp, &mut p) };
         self.post(&pre, status, true, "fmi2FreeFMUstate(housekeeping)".into());
     }
 
@@ -2756,7 +2756,7 @@ impl<'a> Fuzzer<'a> {
         }
         let comp = self.slots[k].comp;
         // SAFETY: scalars only
-        let status = unsafe { (self.api.do_step)(comp, t, h, no_set) };
+        let status = unsafe { (self.api.fmi2DoStep)(comp, t, h, no_set) };
         self.post(
             &pre,
             status,
@@ -2884,7 +2884,7 @@ impl<'a> Fuzzer<'a> {
         let pre = self.pre(Some(k), Func::SetReal);
         let comp = self.slots[k].comp;
         // SAFETY: one-element arrays
-        let status = unsafe { (self.api.set_real)(comp, &vr, 1, &v) };
+        let status = unsafe { (self.api.fmi2SetReal)(comp, &vr, 1, &v) };
         // this probe is checked only for the state it reveals
         let pre = Pre {
             allowed: true,
@@ -2918,7 +2918,7 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: arrays have n elements or are NULL
         let status = unsafe {
             match f {
-                Func::GetDirectionalDerivative => (self.api.get_directional_derivative)(
+                Func::GetDirectionalDerivative => (self.api.fmi2GetDirectionalDerivative)(
                     comp,
                     vp,
                     n,
@@ -2927,21 +2927,21 @@ impl<'a> Fuzzer<'a> {
                     vals.as_ptr(),
                     out.as_mut_ptr(),
                 ),
-                Func::SetRealInputDerivatives => (self.api.set_real_input_derivatives)(
+                Func::SetRealInputDerivatives => (self.api.fmi2SetRealInputDerivatives)(
                     comp,
                     vp,
                     n,
                     order.as_ptr(),
                     vals.as_ptr(),
                 ),
-                Func::GetRealOutputDerivatives => (self.api.get_real_output_derivatives)(
+                Func::GetRealOutputDerivatives => (self.api.fmi2GetRealOutputDerivatives)(
                     comp,
                     vp,
                     n,
                     order.as_ptr(),
                     out.as_mut_ptr(),
                 ),
-                _ => (self.api.cancel_step)(comp),
+                _ => (self.api.fmi2CancelStep)(comp),
             }
         };
         self.post(
@@ -2970,27 +2970,27 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: out-pointers are valid or NULL
         let status = unsafe {
             match f {
-                Func::GetStatus => (self.api.get_status)(
+                Func::GetStatus => (self.api.fmi2GetStatus)(
                     comp,
                     kind,
                     if null { std::ptr::null_mut() } else { &mut st },
                 ),
-                Func::GetRealStatus => (self.api.get_real_status)(
+                Func::GetRealStatus => (self.api.fmi2GetRealStatus)(
                     comp,
                     kind,
                     if null { std::ptr::null_mut() } else { &mut re },
                 ),
-                Func::GetIntegerStatus => (self.api.get_integer_status)(
+                Func::GetIntegerStatus => (self.api.fmi2GetIntegerStatus)(
                     comp,
                     kind,
                     if null { std::ptr::null_mut() } else { &mut int },
                 ),
-                Func::GetBooleanStatus => (self.api.get_boolean_status)(
+                Func::GetBooleanStatus => (self.api.fmi2GetBooleanStatus)(
                     comp,
                     kind,
                     if null { std::ptr::null_mut() } else { &mut b },
                 ),
-                _ => (self.api.get_string_status)(
+                _ => (self.api.fmi2GetStringStatus)(
                     comp,
                     kind,
                     if null { std::ptr::null_mut() } else { &mut s },

@@ -114,3 +114,5 @@ impl Slave for Instance {
 }
 
 fmi2_export::export_fmi2!(Instance);
+#[cfg(test)]
+mod generated;
