@@ -8,6 +8,7 @@
 mod support;
 
 #[path = "../crates/arm26-fmu/src/vr.rs"]
+#[allow(dead_code)]
 mod vr;
 use vr::*;
 use arm26::model::{Arm26, ArmParams};

@@ -6,7 +6,7 @@
 
 use fmi2_export::ffi::*;
 use arm26::master::log::{arm26_master_logger, LogEnv, LogMessage};
-use std::ffi::{c_char, c_void};
+use std::ffi::c_void;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
