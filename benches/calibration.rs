@@ -11,10 +11,10 @@
 
 mod support;
 
-use arm26::master::calibrate::{self, ReflexSearch};
-use arm26::master::explore::{self, Grid};
-use arm26::master::openloop::{self, FitBudget};
-use arm26::master::params::ControlParams;
+use arm26::master::calibration::calibrate::{self, ReflexSearch};
+use arm26::master::calibration::explore::{self, Grid};
+use arm26::master::calibration::open_loop_fit::{self, FitBudget};
+use arm26::master::paper::control_setting::ControlParams;
 use arm26::master::{cosim, Fmu};
 use std::time::Instant;
 
@@ -33,7 +33,7 @@ fn main() {
         "/params/control.json"
     )))
     .unwrap_or_else(|e| panic!("{e}"));
-    let open = openloop::open_loop(&fmu, &p.flexion, p.robot_inertia).expect("open loop");
+    let open = open_loop_fit::open_loop(&fmu, &p.flexion, p.robot_inertia).expect("open loop");
     let mut full = Vec::new();
     let mut fit = Vec::new();
     for _ in 0..30 {

@@ -4,11 +4,11 @@
 //! setting scores its findings.
 
 mod common;
-use arm26::master::calibrate::{self, ReflexSearch};
+use arm26::master::calibration::calibrate::{self, ReflexSearch};
 use arm26::master::cosim::{self, RunSpec};
-use arm26::master::explore::{self, Setting};
-use arm26::master::openloop::{self, FitBudget};
-use arm26::master::params::ControlParams;
+use arm26::master::calibration::explore::{self, Setting};
+use arm26::master::calibration::open_loop_fit::{self, FitBudget};
+use arm26::master::paper::control_setting::ControlParams;
 
 fn params() -> ControlParams {
     ControlParams::load(std::path::Path::new(concat!(
@@ -19,7 +19,7 @@ fn params() -> ControlParams {
 }
 
 /// The flexion with its open loop started far from the committed optimum.
-fn far_start(p: &ControlParams) -> arm26::master::params::Movement {
+fn far_start(p: &ControlParams) -> arm26::master::paper::control_setting::Movement {
     let mut m = p.flexion;
     m.u_acc = 0.3;
     m.t1 = 0.6;
@@ -35,7 +35,7 @@ fn the_equilibria_hold_the_arm_still_for_one_second() {
         ("flexion_dynamic", &p.flexion_dynamic),
         ("extension_dynamic", &p.extension_dynamic),
     ] {
-        let e = openloop::equilibria(&fmu, m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+        let e = open_loop_fit::equilibria(&fmu, m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
         assert!(
             e.residuals.iter().all(|r| *r <= 1e-9),
             "{name}: residuals {:?}",
@@ -46,7 +46,7 @@ fn the_equilibria_hold_the_arm_still_for_one_second() {
             ("final", e.u_final, m.end_deg),
         ] {
             // a pattern that holds u throughout: no muscle takes part in the movement
-            let mut hold = openloop::pattern(m, &e);
+            let mut hold = open_loop_fit::pattern(m, &e);
             (hold.u0, hold.u_dec, hold.u_final) = (u, u, u);
             hold.involved = [false; 6];
             let spec = RunSpec {
@@ -73,7 +73,7 @@ fn the_bayesian_optimised_open_loop_tracks_minimum_jerk() {
     let fmu = common::load_fmu();
     let p = params();
     let m = far_start(&p);
-    let fit = openloop::fit_open_loop(&fmu, &p, &m, &FitBudget::default())
+    let fit = open_loop_fit::fit_open_loop(&fmu, &p, &m, &FitBudget::default())
         .unwrap_or_else(|e| panic!("{e}"));
     assert!(
         fit.rms.to_degrees() <= 1.0,
@@ -103,15 +103,15 @@ fn a_fit_on_the_explore_grid_tracks_minimum_jerk_on_the_fine_grid() {
         grid: Some(0.01),
         ..FitBudget::default()
     };
-    let fit = openloop::fit_open_loop(&fmu, &p, &m, &budget).unwrap_or_else(|e| panic!("{e}"));
+    let fit = open_loop_fit::fit_open_loop(&fmu, &p, &m, &budget).unwrap_or_else(|e| panic!("{e}"));
     (m.u_acc, m.t1) = (fit.u_acc, fit.t1);
-    let open = openloop::open_loop(&fmu, &m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+    let open = open_loop_fit::open_loop(&fmu, &m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
     let spec = RunSpec {
         duration: m.t2,
         ..calibrate::movement_spec(&p, &m, open, "fine")
     };
     let r = cosim::run(&fmu, &spec).unwrap_or_else(|e| panic!("{e}"));
-    let fine = openloop::tracking_rms(&r.trace, &openloop::plan(&m), m.t2, p.dt);
+    let fine = open_loop_fit::tracking_rms(&r.trace, &open_loop_fit::plan(&m), m.t2, p.dt);
     assert!(
         fine.to_degrees() <= 1.0,
         "RMS on the 1 ms grid {:.3}° (u_acc {}, t1 {})",
@@ -130,7 +130,7 @@ fn a_fit_on_the_explore_grid_tracks_minimum_jerk_on_the_fine_grid() {
         grid: Some(0.0),
         ..budget
     };
-    let e = openloop::fit_open_loop(&fmu, &p, &m, &bad).expect_err("a zero step");
+    let e = open_loop_fit::fit_open_loop(&fmu, &p, &m, &bad).expect_err("a zero step");
     assert!(e.to_string().contains("communication step 0 s"), "{e}");
 }
 
@@ -174,7 +174,7 @@ fn the_twin_experiment_recovers_known_reflex_gains_within_5_percent() {
 fn an_impossible_posture_fails_clearly() {
     let fmu = common::load_fmu();
     let p = params();
-    let e = openloop::equilibrium(&fmu, 60f64.to_radians(), p.flexion.u_des, 0.005, 80.0, 0.0)
+    let e = open_loop_fit::equilibrium(&fmu, 60f64.to_radians(), p.flexion.u_des, 0.005, 80.0, 0.0)
         .expect_err("80 N m cannot be balanced");
     let text = e.to_string();
     assert!(

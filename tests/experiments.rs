@@ -6,8 +6,8 @@
 
 mod common;
 use arm26::master::cosim;
-use arm26::master::experiments::{self, Report};
-use arm26::master::params::ControlParams;
+use arm26::master::paper::experiments::{self, Report};
+use arm26::master::paper::control_setting::ControlParams;
 use std::sync::OnceLock;
 
 fn params() -> ControlParams {
@@ -86,17 +86,17 @@ fn the_papers_findings_hold_or_are_reported_as_failing() {
         assert!(
             holds(f),
             "expected to hold: {f}\n{}",
-            arm26::master::report::summary_terminal(r)
+            arm26::master::output::summary::summary_terminal(r)
         );
     }
     // all 16 hold with them; the summary says so and marks none as failing
-    let md = arm26::master::report::summary_markdown(r);
+    let md = arm26::master::output::summary::summary_markdown(r);
     assert!(md.contains("| finding | holds | detail |") && !md.contains("**no**"));
     assert!(md.contains("16 of 16"), "{md}");
     // a failing finding is marked, not hidden
     let mut failing = r.clone();
     failing.findings[3].holds = false;
-    let md = arm26::master::report::summary_markdown(&failing);
+    let md = arm26::master::output::summary::summary_markdown(&failing);
     assert!(md.contains("**no**") && md.contains("15 of 16"), "{md}");
 }
 
@@ -184,7 +184,7 @@ fn the_same_experiment_through_the_fmu_and_through_simulation_agrees() {
 
 #[test]
 fn table1_is_zero_when_the_targets_are_the_model_itself() {
-    use arm26::master::targets::{Targets, CASES};
+    use arm26::master::paper::targets::{Targets, CASES};
     let r = report();
     let mut csv = String::from("case,dv0_mean,dv0_sd,dd_mean,dd_sd,provenance\n");
     for c in CASES {
@@ -200,7 +200,7 @@ fn table1_is_zero_when_the_targets_are_the_model_itself() {
         ));
     }
     let t = Targets::parse(&csv, "twin").expect("targets");
-    let table = arm26::master::report::table1(r, &t);
+    let table = arm26::master::output::summary::table1(r, &t);
     assert!(
         table.contains("| inertia_plus | 0.00 |") && table.contains("| damping_plus | 0.00 |"),
         "{table}"

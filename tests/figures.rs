@@ -3,7 +3,7 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use arm26::master::figures::{
+use arm26::master::output::figures::{
     bar_figure, line_figure, scatter_figure, Bar, FigureErrorKind, Panel, Point, Series, Style,
 };
 

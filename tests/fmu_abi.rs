@@ -4,7 +4,7 @@
 
 mod common;
 use common::vr::*;
-use arm26::master::importer::RawCall;
+use arm26::master::fmu::importer::RawCall;
 use arm26::master::{ImportError, Instance, Instantiate, Success};
 
 const ERROR: i32 = 3;

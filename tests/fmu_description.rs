@@ -24,7 +24,7 @@ fn the_archive_holds_description_binary_and_documentation() {
         .expect("entry")
         .read_to_string(&mut xml)
         .expect("read");
-    assert_eq!(xml, arm26::master::package::MODEL_DESCRIPTION);
+    assert_eq!(xml, arm26::master::fmu::package::MODEL_DESCRIPTION);
     let mut html = String::new();
     zip.by_name("documentation/index.html")
         .expect("doc")

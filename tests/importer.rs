@@ -3,7 +3,7 @@
 //! panics on odd statuses or NULL strings.
 
 mod common;
-use arm26::master::log::{arm26_master_logger, LogEnv};
+use arm26::master::fmu::log::{arm26_master_logger, LogEnv};
 use arm26::master::{Fmu, ImportError};
 use std::ffi::c_void;
 use std::io::Write;
@@ -22,7 +22,7 @@ fn archive(name: &str, f: impl FnOnce(&mut zip::ZipWriter<std::fs::File>)) -> Pa
     let mut z = zip::ZipWriter::new(std::fs::File::create(&path).expect("create"));
     let o = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", o).expect("entry");
-    z.write_all(arm26::master::package::MODEL_DESCRIPTION.as_bytes())
+    z.write_all(arm26::master::fmu::package::MODEL_DESCRIPTION.as_bytes())
         .expect("write");
     f(&mut z);
     z.finish().expect("finish");

@@ -36,15 +36,15 @@ fn run() -> Result<(), String> {
     }
     let lib = match lib {
         Some(l) => l,
-        None => arm26::master::package::find_library(
+        None => arm26::master::fmu::package::find_library(
             &std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?,
         ),
     };
-    arm26::master::package::write_fmu(&lib, &out)?;
+    arm26::master::fmu::package::write_fmu(&lib, &out)?;
     println!(
         "wrote {} (GUID {})",
         out.display(),
-        arm26::master::package::guid()?
+        arm26::master::fmu::package::guid()?
     );
     Ok(())
 }

@@ -1,9 +1,10 @@
 //! `arm26`: the master. Loads `Arm26.fmu` like any importer and runs the paper's
 //! experiments. `arm26 --help` explains each command.
 
-use arm26::master::experiments::{self, Report};
-use arm26::master::params::ControlParams;
-use arm26::master::{report, Fmu};
+use arm26::master::paper::experiments::{self, Report};
+use arm26::master::paper::control_setting::ControlParams;
+use arm26::master::output::summary;
+use arm26::master::Fmu;
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -155,7 +156,7 @@ fn load(common: &Common) -> Result<(Arc<Fmu>, ControlParams), String> {
             let exe =
                 std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
             let out = common.out.join("Arm26.fmu");
-            arm26::master::package::write_fmu(&arm26::master::package::find_library(&exe), &out)?;
+            arm26::master::fmu::package::write_fmu(&arm26::master::fmu::package::find_library(&exe), &out)?;
             out
         }
     };
@@ -173,7 +174,7 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     let targets = common
         .targets
         .as_deref()
-        .map(arm26::master::targets::Targets::load)
+        .map(arm26::master::paper::targets::Targets::load)
         .transpose()?;
     let (fmu, params) = load(common)?;
     let bar = indicatif::ProgressBar::new_spinner();
@@ -188,11 +189,11 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     let rep: Report =
         experiments::reproduce(&fmu, &params, which, &mut progress).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    report::write(&rep, &common.out)?;
+    summary::write(&rep, &common.out)?;
     write_figures(&rep, &common.out)?;
-    print!("{}", report::summary_terminal(&rep));
+    print!("{}", summary::summary_terminal(&rep));
     if let Some(t) = &targets {
-        let table = report::table1(&rep, t);
+        let table = summary::table1(&rep, t);
         let path = common.out.join("table1.md");
         std::fs::write(&path, &table)
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -214,7 +215,7 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
 }
 
 fn write_figures(rep: &Report, dir: &Path) -> Result<(), String> {
-    arm26::master::paper_figures::write_all(rep, &dir.join("figures"))
+    arm26::master::output::paper_figures::write_all(rep, &dir.join("figures"))
         .map(|_| ())
         .map_err(|e| e.to_string())
 }
@@ -225,7 +226,8 @@ fn calibrate(
     bayes_evals: usize,
     pattern_evals: usize,
 ) -> Result<(), String> {
-    use arm26::master::{calibrate, calibration_report, openloop};
+    use arm26::master::calibration::{calibrate, open_loop_fit};
+    use arm26::master::output::calibration_report;
     if bayes_evals < 10 {
         return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
     }
@@ -235,13 +237,13 @@ fn calibrate(
     let targets = common
         .targets
         .as_deref()
-        .map(arm26::master::targets::Targets::load)
+        .map(arm26::master::paper::targets::Targets::load)
         .transpose()?;
     let start = std::time::Instant::now();
     let (fmu, params) = load(common)?;
-    let budget = openloop::FitBudget {
+    let budget = open_loop_fit::FitBudget {
         bayes: bayes_evals,
-        ..openloop::FitBudget::default()
+        ..open_loop_fit::FitBudget::default()
     };
     let mut search = calibrate::ReflexSearch::default();
     search.pattern.max_evals = pattern_evals;
@@ -282,7 +284,8 @@ fn explore(
     (bayes_evals, fit_dt): (usize, f64),
     refine: usize,
 ) -> Result<(), String> {
-    use arm26::master::{explore, explore_report, openloop};
+    use arm26::master::calibration::{explore, open_loop_fit};
+    use arm26::master::output::explore_report;
     if bayes_evals < 10 {
         return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
     }
@@ -298,11 +301,11 @@ fn explore(
         explore::Grid::standard()
     };
     let (fmu, params) = load(common)?;
-    let budget = openloop::FitBudget {
+    let budget = open_loop_fit::FitBudget {
         bayes: bayes_evals,
         polish: 10,
         grid: Some(fit_dt),
-        ..openloop::FitBudget::default()
+        ..open_loop_fit::FitBudget::default()
     };
     let bar = indicatif::ProgressBar::new(grid.len() as u64);
     bar.set_style(
@@ -359,7 +362,8 @@ fn explore(
 }
 
 fn sensitivity(common: &Common) -> Result<(), String> {
-    use arm26::master::{figures, sensitivity};
+    use arm26::master::calibration::sensitivity;
+    use arm26::master::output::figures;
     let start = std::time::Instant::now();
     let (fmu, params) = load(common)?;
     let x = sensitivity::sensitivity(&fmu, &params).map_err(|e| e.to_string())?;

@@ -1,28 +1,21 @@
-//! The master side: an FMI 2.0 Co-Simulation importer. It talks to the plant only through
-//! an `.fmu`, like any other importer. Loading and calling a foreign binary is `unsafe` by
-//! nature; that code lives in `importer.rs` and `log.rs`, each block with its reason.
-#![allow(unsafe_code)]
+//! The master side: an FMI 2.0 Co-Simulation importer and everything that drives the plant
+//! through it. It talks to the plant only through an `.fmu`, like any other importer.
+//!
+//! - [`fmu`]: the importer (unpack, load, typed calls), the lenient description reader, the
+//!   log shim, and the packaging of `Arm26.fmu`; the only `unsafe` of the crate.
+//! - [`cosim`]: the co-simulation loop of the paper's Figure 1 (open loop + delayed spindle
+//!   reflex from [`crate::control`]); [`trace`]: what a run records.
+//! - [`paper`]: the paper's experiments, criteria, control setting and experimental targets.
+//! - [`calibration`]: the calibration (equilibria, open-loop fit, feedback gains), the
+//!   robustness search (`explore`) and the sensitivity analysis.
+//! - [`output`]: figures, the paper's figures, heat maps, the summary and the reports.
 
-pub mod calibrate;
-pub mod calibration_report;
+pub mod calibration;
 pub mod cosim;
-pub mod criteria;
-pub mod description;
-pub mod experiments;
-pub mod explore;
-pub mod explore_report;
-pub mod figures;
-pub mod heatmap;
-pub mod importer;
-pub mod log;
-pub mod openloop;
-pub mod package;
-pub mod paper_figures;
-pub mod params;
-pub mod report;
-pub mod sensitivity;
-pub mod targets;
+pub mod fmu;
+pub mod output;
+pub mod paper;
 pub mod trace;
 
-pub use importer::{Fmu, ImportError, Instance, Instantiate, Success};
+pub use fmu::importer::{Fmu, ImportError, Instance, Instantiate, Success};
 pub use trace::Trace;

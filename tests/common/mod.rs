@@ -119,7 +119,7 @@ pub fn ready(fmu: &std::sync::Arc<arm26::master::Fmu>, name: &str) -> arm26::mas
 #[path = "../../crates/arm26-fmu/src/vr.rs"]
 pub mod vr;
 
-pub use arm26::master::description::VarType as Type;
+pub use arm26::master::fmu::description::VarType as Type;
 
 /// The causality of a variable as `fmu/modelDescription.xml` declares it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -141,7 +141,7 @@ pub struct Variable {
 
 /// The variables of the committed `fmu/modelDescription.xml`, in index order.
 pub fn table() -> Vec<Variable> {
-    let md = arm26::master::description::parse(arm26::master::package::MODEL_DESCRIPTION)
+    let md = arm26::master::fmu::description::parse(arm26::master::fmu::package::MODEL_DESCRIPTION)
         .expect("fmu/modelDescription.xml parses");
     md.model_variables
         .variables
@@ -163,5 +163,5 @@ pub fn table() -> Vec<Variable> {
 
 /// The GUID of the committed `fmu/modelDescription.xml`.
 pub fn guid() -> String {
-    arm26::master::package::guid().expect("fmu/modelDescription.xml parses")
+    arm26::master::fmu::package::guid().expect("fmu/modelDescription.xml parses")
 }

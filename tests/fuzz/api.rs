@@ -5,7 +5,7 @@
 //! stepFinished callback that must never be called (steps are synchronous).
 
 use fmi2_export::ffi::*;
-use arm26::master::log::{arm26_master_logger, LogEnv, LogMessage};
+use arm26::master::fmu::log::{arm26_master_logger, LogEnv, LogMessage};
 use std::ffi::c_void;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};

@@ -29,7 +29,7 @@ use super::oracle::{
 };
 use super::rng::Rng;
 use fmi2_export::ffi::*;
-use arm26::master::log::LogMessage;
+use arm26::master::fmu::log::LogMessage;
 use std::collections::{BTreeMap, VecDeque};
 use std::ffi::{c_char, CStr, CString};
 use std::fmt::Write as _;

@@ -1,9 +1,9 @@
-//! A heat map on the plotting layer of [`super::figures`]: a value over two categorical
+//! A heat map on the plotting layer of [`crate::master::output::figures`]: a value over two categorical
 //! axes (e.g. `arm26 explore`'s score over its two most influential assumptions), each
 //! cell coloured on a sequential scale (viridis, five anchors, linear in between) and
 //! labelled with its value; NaN cells stay grey. Written as `STEM.png` and `STEM.svg`.
 
-use super::figures::{self, FigureError, FigureErrorKind, DESC_SIZE, NOTE_SIZE, TICK_SIZE};
+use crate::master::output::figures::{self, FigureError, FigureErrorKind, DESC_SIZE, NOTE_SIZE, TICK_SIZE};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};

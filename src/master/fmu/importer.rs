@@ -6,8 +6,8 @@
 //! Instances are `Send` (FMI allows an instance to be used from any one thread at a time),
 //! so calibrations can run one instance per worker thread.
 
-use super::description::{self, Description, VarType};
-use super::log::{arm26_master_logger, LogEnv, LogMessage};
+use crate::master::fmu::description::{self, Description, VarType};
+use crate::master::fmu::log::{arm26_master_logger, LogEnv, LogMessage};
 use fmi2_export::ffi::*;
 use fmi2_export::Fmi2Functions;
 use std::ffi::{c_void, CString};

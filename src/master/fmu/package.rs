@@ -7,14 +7,14 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The model description of the FMU (`fmu/modelDescription.xml`).
-pub const MODEL_DESCRIPTION: &str = include_str!("../../fmu/modelDescription.xml");
+pub const MODEL_DESCRIPTION: &str = include_str!("../../../fmu/modelDescription.xml");
 
 /// The documentation page of the FMU (`fmu/documentation/index.html`).
-pub const DOCUMENTATION: &str = include_str!("../../fmu/documentation/index.html");
+pub const DOCUMENTATION: &str = include_str!("../../../fmu/documentation/index.html");
 
 /// The GUID of [`MODEL_DESCRIPTION`].
 pub fn guid() -> Result<String, String> {
-    super::description::parse(MODEL_DESCRIPTION)
+    crate::master::fmu::description::parse(MODEL_DESCRIPTION)
         .map(|d| d.guid)
         .map_err(|e| format!("fmu/modelDescription.xml: {e}"))
 }

@@ -2,8 +2,8 @@
 //! table for the terminal) of the open loops, the criteria, the static deltas, the velocity
 //! quotients and the findings.
 
-use super::experiments::Report;
-use super::targets::{Targets, CASES};
+use crate::master::paper::experiments::Report;
+use crate::master::paper::targets::{Targets, CASES};
 use std::fmt::Write as _;
 use std::path::Path;
 

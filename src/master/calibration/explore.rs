@@ -8,14 +8,14 @@
 //! what margin, plus a genuine braking phase (t1 < t2 − 0.05 s).
 //!
 //! Score = (findings that hold) + ½ · mean margin, each finding's margin in [−1, 1]
-//! ([`super::experiments::Finding::margin`]), so the count decides and the margin breaks
+//! ([`crate::master::paper::experiments::Finding::margin`]), so the count decides and the margin breaks
 //! ties. The reflex gains stay as in the parameters (eq. 5 needs experimental targets).
 
-use super::cosim::MasterError;
-use super::experiments::{self, Finding};
-use super::importer::Fmu;
-use super::openloop::{self, FitBudget, OpenLoopFit};
-use super::params::ControlParams;
+use crate::master::cosim::MasterError;
+use crate::master::paper::experiments::{self, Finding};
+use crate::master::fmu::importer::Fmu;
+use crate::master::calibration::open_loop_fit::{self, FitBudget, OpenLoopFit};
+use crate::master::paper::control_setting::ControlParams;
 use rayon::prelude::*;
 use std::sync::Arc;
 
@@ -258,7 +258,7 @@ pub fn evaluate(
             &mut q.flexion_dynamic,
             &mut q.extension_dynamic,
         ] {
-            let fit = openloop::fit_open_loop(fmu, &fixed, m, budget)?;
+            let fit = open_loop_fit::fit_open_loop(fmu, &fixed, m, budget)?;
             out.simulations += fit.simulations.0 + fit.simulations.1;
             m.u_acc = fit.u_acc;
             m.t1 = fit.t1;

@@ -1,8 +1,8 @@
 //! The paper's calibration (section 2.2.2–2.2.3), all three steps through the FMU:
 //!
-//! 1. equilibria of every movement ([`super::openloop::equilibria`]);
+//! 1. equilibria of every movement ([`crate::master::calibration::open_loop_fit::equilibria`]);
 //! 2. u_acc and t1 of every movement by Bayesian optimisation
-//!    ([`super::openloop::fit_open_loop`]);
+//!    ([`crate::master::calibration::open_loop_fit::fit_open_loop`]);
 //! 3. k_p, k_d and u_des,dec by a generalised pattern search (`crate::optim::pattern_search`,
 //!    as Matlab's patternsearch) minimising eq. 5 over the four static perturbations
 //!    (closed loop, 50 ms), each evaluation running the unperturbed reference and the four
@@ -19,12 +19,12 @@
 //! (paper §2.3). A perturbed run the integrator gives up on (a runaway) costs
 //! [`FAILED_CASE_COST`] for its case.
 
-use super::cosim::{self, MasterError, RunResult, SpindleReference};
-use super::criteria;
-use super::importer::Fmu;
-use super::openloop::{self, Equilibria, FitBudget, OpenLoopFit};
-use super::params::{ControlParams, Movement};
-use super::targets::{Target, Targets, CASES};
+use crate::master::cosim::{self, MasterError, RunResult, SpindleReference};
+use crate::master::paper::criteria;
+use crate::master::fmu::importer::Fmu;
+use crate::master::calibration::open_loop_fit::{self, Equilibria, FitBudget, OpenLoopFit};
+use crate::master::paper::control_setting::{ControlParams, Movement};
+use crate::master::paper::targets::{Target, Targets, CASES};
 use crate::control::{ReflexGains, Triphasic};
 use crate::optim::{self, OptimError, PatternOptions};
 use rayon::prelude::*;
@@ -37,7 +37,7 @@ pub const FAILED_CASE_COST: f64 = 1e4;
 /// order), perturbed minus reference; NaN where a run failed or a criterion is undefined.
 pub type Deltas = [(f64, f64); 4];
 
-pub use super::openloop::movement_spec;
+pub use crate::master::calibration::open_loop_fit::movement_spec;
 
 /// The unperturbed reference run of the flexion with `open` and the four static cases
 /// with the spindle reflex at `delay` (None: open loop), run in parallel. Returns the
@@ -162,7 +162,7 @@ pub fn static_cost(
     p: &ControlParams,
     targets: &Targets,
 ) -> Result<f64, MasterError> {
-    let open = openloop::open_loop(fmu, &p.flexion, p.robot_inertia)?;
+    let open = open_loop_fit::open_loop(fmu, &p.flexion, p.robot_inertia)?;
     let (_, d) = static_deltas(fmu, p, open, Some(p.reflex.long_delay))?;
     Ok(eq5(targets, &d).iter().sum())
 }
@@ -175,10 +175,10 @@ pub fn fit_reflex(
     targets: &Targets,
     search: &ReflexSearch,
 ) -> Result<ReflexFit, MasterError> {
-    let e0 = openloop::equilibria(fmu, &p.flexion, p.robot_inertia)?;
+    let e0 = open_loop_fit::equilibria(fmu, &p.flexion, p.robot_inertia)?;
     let cost = |x: &[f64]| -> Result<f64, MasterError> {
         let q = with_reflex(p, x);
-        let e = match openloop::equilibrium(
+        let e = match open_loop_fit::equilibrium(
             fmu,
             q.flexion.end_deg.to_radians(),
             x[2],
@@ -198,7 +198,7 @@ pub fn fit_reflex(
             Err(MasterError::Config(_)) => return Ok(f64::INFINITY),
             Err(err) => return Err(err),
         };
-        let open = openloop::pattern(&q.flexion, &e);
+        let open = open_loop_fit::pattern(&q.flexion, &e);
         let (_, d) = static_deltas(fmu, &q, open, Some(q.reflex.long_delay))?;
         Ok(eq5(targets, &d).iter().sum())
     };
@@ -265,7 +265,7 @@ pub fn calibrate(
     let mut q = p.clone();
     let mut simulations = 0usize;
     progress("step 1+2: equilibria and open loop of the flexion");
-    let first = openloop::fit_open_loop(fmu, &q, &q.flexion, budget)?;
+    let first = open_loop_fit::fit_open_loop(fmu, &q, &q.flexion, budget)?;
     simulations += first.simulations.0 + first.simulations.1;
     q.flexion.u_acc = first.u_acc;
     q.flexion.t1 = first.t1;
@@ -284,20 +284,20 @@ pub fn calibrate(
     let p_fixed = q.clone();
     for (name, m) in movements(&mut q) {
         progress(&format!("step 1+2: equilibria and open loop of the {name}"));
-        let fit = openloop::fit_open_loop(fmu, &p_fixed, m, budget)?;
+        let fit = open_loop_fit::fit_open_loop(fmu, &p_fixed, m, budget)?;
         simulations += fit.simulations.0 + fit.simulations.1;
         m.u_acc = fit.u_acc;
         m.t1 = fit.t1;
         equilibria.push((
             name.to_string(),
-            openloop::equilibria(fmu, m, p_fixed.robot_inertia)?,
+            open_loop_fit::equilibria(fmu, m, p_fixed.robot_inertia)?,
         ));
         open_loops.push((name.to_string(), fit));
     }
     let (table1, deltas) = match targets {
         Some(t) => {
             progress("eq. 5 with the calibrated parameters, closed and open loop");
-            let open = openloop::pattern(&q.flexion, &equilibria[0].1);
+            let open = open_loop_fit::pattern(&q.flexion, &equilibria[0].1);
             let (_, closed) = static_deltas(fmu, &q, open, Some(q.reflex.long_delay))?;
             let (_, open_d) = static_deltas(fmu, &q, open, None)?;
             simulations += 10;
@@ -352,7 +352,7 @@ pub fn twin_targets(
     sd_floor: f64,
     seed: u64,
 ) -> Result<Targets, MasterError> {
-    let open = openloop::open_loop(fmu, &p.flexion, p.robot_inertia)?;
+    let open = open_loop_fit::open_loop(fmu, &p.flexion, p.robot_inertia)?;
     let (_, d) = static_deltas(fmu, p, open, Some(p.reflex.long_delay))?;
     let mut rng = crate::optim::rng::SplitMix64::new(seed);
     let mut rows = Vec::new();

@@ -5,12 +5,12 @@
 //! comparison without and with joint feedback. The findings of model-spec §8.1 are checked
 //! and reported, holding or not.
 
-use super::cosim::{self, Impulse, MasterError, RunResult, RunSpec, SpindleReference, TorqueDrive};
-use super::criteria::{self, Criteria};
-use super::importer::Fmu;
-use super::openloop::{open_loop, plan, tracking_rms};
-use super::params::{ControlParams, Movement};
-use super::trace::Trace;
+use crate::master::cosim::{self, Impulse, MasterError, RunResult, RunSpec, SpindleReference, TorqueDrive};
+use crate::master::paper::criteria::{self, Criteria};
+use crate::master::fmu::importer::Fmu;
+use crate::master::calibration::open_loop_fit::{open_loop, plan, tracking_rms};
+use crate::master::paper::control_setting::{ControlParams, Movement};
+use crate::master::trace::Trace;
 use crate::control::{JointPd, ReflexGains, Triphasic};
 use std::sync::Arc;
 
@@ -105,7 +105,7 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn spec(&self, name: &str, m: &Movement, open: Triphasic) -> RunSpec {
-        super::openloop::movement_spec(self.p, m, open, name)
+        crate::master::calibration::open_loop_fit::movement_spec(self.p, m, open, name)
     }
 
     fn joint_pd(&self) -> JointPd {

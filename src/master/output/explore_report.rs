@@ -3,8 +3,8 @@
 //! that hold and fail, the robustness of the best), and the heat map of the score over the
 //! two most influential assumptions (`explore_heatmap.png/.svg`).
 
-use super::explore::{self, Exploration, AXES, UNITS};
-use super::heatmap::{heatmap_figure, HeatMap};
+use crate::master::calibration::explore::{self, Exploration, AXES, UNITS};
+use crate::master::output::heatmap::{heatmap_figure, HeatMap};
 use std::fmt::Write as _;
 use std::path::Path;
 

@@ -16,13 +16,13 @@
 //! ±1 % of 50 ms is not, so the delay's row runs at a communication step of 1 % of the
 //! delay (0.5 ms), its base included.
 
-use super::calibrate::movement_spec;
-use super::cosim::{self, Impulse, MasterError};
-use super::criteria;
-use super::experiments::pulse_onset;
-use super::importer::Fmu;
-use super::openloop;
-use super::params::ControlParams;
+use crate::master::calibration::calibrate::movement_spec;
+use crate::master::cosim::{self, Impulse, MasterError};
+use crate::master::paper::criteria;
+use crate::master::paper::experiments::pulse_onset;
+use crate::master::fmu::importer::Fmu;
+use crate::master::calibration::open_loop_fit;
+use crate::master::paper::control_setting::ControlParams;
 use crate::control::ReflexGains;
 use rayon::prelude::*;
 use std::sync::Arc;
@@ -83,7 +83,7 @@ pub fn criteria_of(fmu: &Arc<Fmu>, p: &ControlParams) -> Result<[f64; 3], Master
         kd: p.reflex.kd,
         delay: p.reflex.long_delay,
     };
-    let open = openloop::open_loop(fmu, &p.flexion, p.robot_inertia)?;
+    let open = open_loop_fit::open_loop(fmu, &p.flexion, p.robot_inertia)?;
     let reference = cosim::run(fmu, &movement_spec(p, &p.flexion, open, "reference"))?;
     let v0 = criteria::early_velocity(&reference.trace);
     let mut s = movement_spec(p, &p.flexion, open, "inertia_plus");
@@ -91,7 +91,7 @@ pub fn criteria_of(fmu: &Arc<Fmu>, p: &ControlParams) -> Result<[f64; 3], Master
     s.reflex = Some((gains, Arc::new(reference.spindle.clone())));
     let d = criteria::dysmetria(&cosim::run(fmu, &s)?.trace, sign).0;
     let m = &p.flexion_dynamic;
-    let open = openloop::open_loop(fmu, m, p.robot_inertia)?;
+    let open = open_loop_fit::open_loop(fmu, m, p.robot_inertia)?;
     let r = cosim::run(fmu, &movement_spec(p, m, open, "dynamic_reference"))?;
     let onset = pulse_onset(&r.trace, m, p.impulse_fraction);
     let mut s = movement_spec(p, m, open, "dynamic_against");
@@ -184,7 +184,7 @@ pub fn markdown(x: &Sensitivity, wall_seconds: f64) -> String {
 }
 
 /// The bar chart: one group per parameter, one bar per criterion and step.
-pub fn bars(x: &Sensitivity) -> Vec<super::figures::Bar> {
+pub fn bars(x: &Sensitivity) -> Vec<crate::master::output::figures::Bar> {
     let mut out = Vec::new();
     for (k, name) in PARAMETERS.iter().enumerate() {
         for (c, crit) in ["early velocity", "dysmetria", "quotient"]
@@ -192,7 +192,7 @@ pub fn bars(x: &Sensitivity) -> Vec<super::figures::Bar> {
             .enumerate()
         {
             for (e, step) in ["±1 %", "±10 %"].iter().enumerate() {
-                out.push(super::figures::Bar {
+                out.push(crate::master::output::figures::Bar {
                     group: (*name).into(),
                     label: format!("{crit} {step}"),
                     value: x.s[k][e][c],

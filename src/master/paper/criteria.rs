@@ -17,7 +17,7 @@
 //! - Peak forces: the elbow flexor's F_MTU and its contact force at ellipse 1, and the elbow
 //!   constraint force [N].
 
-use super::trace::Trace;
+use crate::master::trace::Trace;
 
 /// The criteria of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
