@@ -9,9 +9,10 @@ use arm26::master::ImportError;
 fn a_panic_in_do_step_is_fatal_for_the_instance_only() {
     let fmu = common::load_fmu();
     let mut healthy = common::ready(&fmu, "healthy");
-    // the only test in this binary: no other thread reads the environment meanwhile
+    // SAFETY: the only test in this binary: no other thread reads the environment meanwhile
     unsafe { std::env::set_var("ARM26_FMU_TEST_PANIC", "1") };
     let mut doomed = common::ready(&fmu, "doomed");
+    // SAFETY: as above
     unsafe { std::env::remove_var("ARM26_FMU_TEST_PANIC") };
     match doomed.do_step(0.0, 0.01) {
         Err(ImportError::Call { status: 4, log, .. }) => {

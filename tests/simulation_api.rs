@@ -13,14 +13,17 @@ static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 thread_local! {
     static ARMED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
+// SAFETY: every call is forwarded to the system allocator unchanged; only a counter is added
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
         if ARMED.with(|a| a.get()) {
             ALLOCS.fetch_add(1, Ordering::Relaxed);
         }
+        // SAFETY: forwarded from the caller, who upholds GlobalAlloc::alloc's contract
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        // SAFETY: p was allocated by System.alloc with layout l (alloc above)
         unsafe { System.dealloc(p, l) }
     }
 }

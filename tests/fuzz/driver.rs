@@ -997,6 +997,7 @@ impl<'a> Fuzzer<'a> {
                 (self.api.fmi2GetTypesPlatform)()
             }
         };
+        // SAFETY: p is non-null and the FMU's static, zero-terminated string
         let s = (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
         self.post(&pre, NONE, false, format!("{}()", f.name()));
         let want = if f == Func::GetVersion {

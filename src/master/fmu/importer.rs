@@ -224,6 +224,7 @@ impl Fmu {
     pub fn version(&self) -> String {
         // SAFETY: the function takes no arguments and returns a static string
         let p = unsafe { (self.api.fmi2GetVersion)() };
+        // SAFETY: p is NULL or the static, zero-terminated string the FMU returned
         unsafe { c_str(p) }.unwrap_or("").to_owned()
     }
 
@@ -231,6 +232,7 @@ impl Fmu {
     pub fn types_platform(&self) -> String {
         // SAFETY: as for version
         let p = unsafe { (self.api.fmi2GetTypesPlatform)() };
+        // SAFETY: p is NULL or the static, zero-terminated string the FMU returned
         unsafe { c_str(p) }.unwrap_or("").to_owned()
     }
 
@@ -353,6 +355,7 @@ unsafe extern "C" fn calloc_cb(n: usize, size: usize) -> *mut c_void {
     unsafe extern "C" {
         fn calloc(n: usize, size: usize) -> *mut c_void;
     }
+    // SAFETY: calloc has no preconditions; the FMU frees the block with free_cb
     unsafe { calloc(n, size) }
 }
 
@@ -360,6 +363,7 @@ unsafe extern "C" fn free_cb(p: *mut c_void) {
     unsafe extern "C" {
         fn free(p: *mut c_void);
     }
+    // SAFETY: p is NULL or a block from calloc_cb (the FMU gives back what it got)
     unsafe { free(p) }
 }
 
@@ -422,6 +426,7 @@ impl Instance {
             .map(|s| CString::new(*s).unwrap_or_default())
             .collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe {
             (self.fmu.api.fmi2SetDebugLogging)(self.comp, fmi2Boolean::from(on), p.len(), p.as_ptr())
         };
@@ -435,6 +440,7 @@ impl Instance {
         start: f64,
         stop: Option<f64>,
     ) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe {
             (self.fmu.api.fmi2SetupExperiment)(
                 self.comp,
@@ -450,24 +456,28 @@ impl Instance {
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2EnterInitializationMode)(self.comp) };
         self.check("fmi2EnterInitializationMode", s)
     }
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2ExitInitializationMode)(self.comp) };
         self.check("fmi2ExitInitializationMode", s)
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2Terminate)(self.comp) };
         self.check("fmi2Terminate", s)
     }
 
     /// fmi2Reset.
     pub fn reset(&mut self) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2Reset)(self.comp) };
         self.check("fmi2Reset", s)
     }
@@ -475,6 +485,7 @@ impl Instance {
     /// fmi2GetReal.
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<Success, ImportError> {
         let n = vr.len().min(out.len());
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2GetReal)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
     }
@@ -482,6 +493,7 @@ impl Instance {
     /// fmi2SetReal.
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<Success, ImportError> {
         let n = vr.len().min(values.len());
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2SetReal)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
         self.check("fmi2SetReal", s)
     }
@@ -489,6 +501,7 @@ impl Instance {
     /// fmi2GetBoolean.
     pub fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<Success, ImportError> {
         let mut raw = vec![0; vr.len().min(out.len())];
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe {
             (self.fmu.api.fmi2GetBoolean)(self.comp, vr.as_ptr(), raw.len(), raw.as_mut_ptr())
         };
@@ -503,6 +516,7 @@ impl Instance {
     pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<Success, ImportError> {
         let raw: Vec<fmi2Boolean> = values.iter().map(|&b| fmi2Boolean::from(b)).collect();
         let n = vr.len().min(raw.len());
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2SetBoolean)(self.comp, vr.as_ptr(), n, raw.as_ptr()) };
         self.check("fmi2SetBoolean", s)
     }
@@ -510,6 +524,7 @@ impl Instance {
     /// fmi2GetInteger.
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<Success, ImportError> {
         let n = vr.len().min(out.len());
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2GetInteger)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
         self.check("fmi2GetInteger", s)
     }
@@ -517,12 +532,14 @@ impl Instance {
     /// fmi2SetInteger.
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<Success, ImportError> {
         let n = vr.len().min(values.len());
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2SetInteger)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
         self.check("fmi2SetInteger", s)
     }
 
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2DoStep)(self.comp, t, h, FMI2_TRUE) };
         self.check("fmi2DoStep", s)
     }
@@ -530,6 +547,7 @@ impl Instance {
     /// fmi2GetFMUstate into a new state.
     pub fn get_state(&mut self) -> Result<FmuState, ImportError> {
         let mut p: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2GetFMUstate)(self.comp, &mut p) };
         self.check("fmi2GetFMUstate", s)?;
         Ok(FmuState(p))
@@ -537,12 +555,14 @@ impl Instance {
 
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, state: &FmuState) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2SetFMUstate)(self.comp, state.0) };
         self.check("fmi2SetFMUstate", s)
     }
 
     /// fmi2FreeFMUstate.
     pub fn free_state(&mut self, mut state: FmuState) -> Result<Success, ImportError> {
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2FreeFMUstate)(self.comp, &mut state.0) };
         self.check("fmi2FreeFMUstate", s)
     }
@@ -550,9 +570,11 @@ impl Instance {
     /// fmi2SerializedFMUstateSize + fmi2SerializeFMUstate.
     pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, ImportError> {
         let mut size = 0usize;
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2SerializedFMUstateSize)(self.comp, state.0, &mut size) };
         self.check("fmi2SerializedFMUstateSize", s)?;
         let mut buf = vec![0u8; size];
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe {
             (self.fmu.api.fmi2SerializeFMUstate)(
                 self.comp,
@@ -568,6 +590,7 @@ impl Instance {
     /// fmi2DeSerializeFMUstate into a new state.
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, ImportError> {
         let mut p: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe {
             (self.fmu.api.fmi2DeSerializeFMUstate)(
                 self.comp,
@@ -583,6 +606,7 @@ impl Instance {
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
     pub fn last_successful_time(&mut self) -> Result<f64, ImportError> {
         let mut t = f64::NAN;
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe { (self.fmu.api.fmi2GetRealStatus)(self.comp, 2, &mut t) };
         self.check("fmi2GetRealStatus", s)?;
         Ok(t)
@@ -598,6 +622,7 @@ impl Instance {
         let mut i = [0i32];
         let mut sp: fmi2String = std::ptr::null();
         let mut st: fmi2Status = 0;
+        // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         unsafe {
             match call {
                 RawCall::GetRealNull(n) => {

@@ -40,6 +40,7 @@ unsafe fn text(p: *const c_char) -> String {
     if p.is_null() {
         String::new()
     } else {
+        // SAFETY: p is non-null and zero-terminated (the caller's contract)
         unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
     }
 }
@@ -59,7 +60,9 @@ unsafe extern "C" fn sink(
         let env = unsafe { &*(user as *const LogEnv) };
         let msg = LogMessage {
             status,
+            // SAFETY: the FMU passes zero-terminated strings or NULL (the FMI logger contract)
             category: unsafe { text(category) },
+            // SAFETY: the FMU passes zero-terminated strings or NULL (the FMI logger contract)
             text: unsafe { text(message) },
         };
         if env.echo {
