@@ -1,4 +1,4 @@
-//! The calibration's speed targets (issue 5), measured in one run and printed:
+//! The calibration's speed targets, measured in one run and printed:
 //! - one simulation through the FMU as the calibration runs it (the 1 s flexion with every
 //!   output recorded, and the 0.7 s run of the open-loop fit): median of 30;
 //! - the whole calibration (all three steps) against twin targets generated from the model

@@ -1,7 +1,7 @@
 //! The 1 s reference flexion through `Arm26.fmu` loaded in-process (the project's importer,
 //! 1 ms communication steps: set six stimulations, fmi2DoStep, get the elbow angle) against
 //! the native `Simulation` with the same 1 ms input hold, in one run.
-//! Target (issue 3): FMU ≤ 1.5× native. The native loop is measured twice: reading the
+//! Target: FMU ≤ 1.5× native. The native loop is measured twice: reading the
 //! output through `evaluate()` each step (what fmi2GetReal of any output costs) and reading
 //! the elbow angle straight from the state.
 

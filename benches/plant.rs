@@ -1,6 +1,6 @@
 //! Plant benchmarks: one right-hand-side evaluation, and the 1 s reference flexion at the
 //! default tolerance (switching only at the phase boundaries, and with a 1 ms input hold).
-//! Target (issue 2): the 1 s movement in ≤ 0.5 ms median on one core (≥ 2000× real time).
+//! Target: the 1 s movement in ≤ 0.5 ms median on one core (≥ 2000× real time).
 //!
 //! Run: `cargo bench --bench plant`. The RHS count is printed with the figures; the time
 //! is mostly right-hand sides (a profile: path solves, MTU force balances, skeleton),

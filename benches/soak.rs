@@ -1,4 +1,4 @@
-//! Soak and threads (issue 6): `cargo bench --bench soak` (`ARM26_SOAK_RUNS=N` for fewer
+//! Soak and threads: `cargo bench --bench soak` (`ARM26_SOAK_RUNS=N` for fewer
 //! than 1000 runs per phase).
 //!
 //! The reference flexion (src/reference.rs, 1 s, 1 ms communication steps) through the

@@ -1,4 +1,4 @@
-//! The calibration of issue 5 through the real `Arm26.fmu`: the equilibria hold the arm
+//! The calibration through the real `Arm26.fmu`: the equilibria hold the arm
 //! still, the Bayesian-optimised open loop tracks minimum jerk, the twin experiment
 //! recovers known reflex gains, an impossible posture fails clearly, and one `explore`
 //! setting scores its findings.

@@ -14,7 +14,7 @@
 #[path = "../examples/exoskeleton/package.rs"]
 mod package;
 
-use arm26::master::importer::ImportError;
+use arm26::master::fmu::importer::ImportError;
 use arm26::master::{Fmu, Instance, Instantiate};
 use arm26::model::{MUSCLE_NAMES, N_MUSCLES};
 use arm26::reference;

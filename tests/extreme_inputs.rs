@@ -1,4 +1,4 @@
-//! Extreme inputs through the real `Arm26.fmu` (issue 6): all stimulations 1, ±100 N m
+//! Extreme inputs through the real `Arm26.fmu`: all stimulations 1, ±100 N m
 //! external torque, extra inertia close to the limit that makes the total inertia zero,
 //! extra damping ±10 N m s/rad, a 10 s hold, communication steps from 1e-6 s to 0.5 s.
 //!

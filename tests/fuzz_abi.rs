@@ -1,4 +1,4 @@
-//! Fuzzing the C ABI of the real `Arm26.fmu` (issue 6): seeded random sequences of the 34
+//! Fuzzing the C ABI of the real `Arm26.fmu`: seeded random sequences of the 34
 //! FMI 2.0 CS functions with random arguments (NULL and valid buffers, unknown value
 //! references, NaN/Inf/huge values, random step sizes, random and corrupted serialized
 //! states), several instances interleaved, every status checked against an independent

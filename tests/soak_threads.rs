@@ -1,4 +1,4 @@
-//! Soak and threads (issue 6), the short version that runs in `cargo test` (the long one is
+//! Soak and threads, the short version that runs in `cargo test` (the long one is
 //! `cargo bench --bench soak`): the reference flexion (src/reference.rs) through the real
 //! `Arm26.fmu`, 1 ms communication steps, every Real output read at every communication
 //! point and compared bit for bit (`f64::to_bits`):

@@ -1,4 +1,4 @@
-//! Valgrind on the C example and on a Rust-side run (issue 6, "valgrind (or ASan) clean on
+//! Valgrind on the C example and on a Rust-side run ("valgrind (or ASan) clean on
 //! the C example"; tests/c_programs.rs runs the same example under ASan/UBSan).
 //!
 //! - `examples/c/reference_flexion.c` is built as tests/c_programs.rs builds it (same

@@ -1,4 +1,4 @@
-//! The Arm26 side of the peer benchmark (`benches/peers/`, issue 6): times the 1 s reference
+//! The Arm26 side of the peer benchmark (`benches/peers/`): times the 1 s reference
 //! flexion (src/reference.rs) natively (`Simulation`) and through `Arm26.fmu` with the
 //! project's own importer (`arm26::master`), at several relative tolerances, and reports for
 //! each the accuracy reached against the same path's tight-tolerance run. Prints one JSON

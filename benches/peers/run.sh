@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The peer benchmark of issue 6 in one command (see benches/peers/README.md):
+# The peer benchmark in one command (see benches/peers/README.md):
 #
 #   benches/peers/run.sh
 #

@@ -21,16 +21,16 @@
 //!   more point). Each start is a projected quasi-Newton (BFGS) ascent on the analytic
 //!   gradient (`∂ lml/∂θ = ½ Σ_ij (ααᵀ/σf² − R⁻¹)_ij ∂R_ij/∂θ`, about twice the cost of a
 //!   likelihood: R⁻¹ from L⁻¹), stopped at a projected gradient below 1e-3 or a full
-//!   step gaining below 1e-4; [`HyperSearch::gradient`] false gives the pattern search
-//!   used before (mesh 0.1 of the box down to 1e-3).
+//!   step gaining below 1e-4.
 //!
 //! Cost (the Bayesian optimisation refits after every evaluation, thousands of times):
-//! - Measured along a growing 2-D design (n = 10 … 59, a point at a time; the ignored test
-//!   `likelihood_search_effort`): the local quasi-Newton search takes 6.7 gradient
-//!   evaluations per refit and ends at most 0.09 below the full search's log likelihood;
-//!   a local pattern search from a mesh of 0.02 took 37 evaluations and ended up to 1.7
-//!   below. The full search takes 75 gradient evaluations (4 starts) against 455 by
-//!   pattern search.
+//! - Why quasi-Newton: measured along a growing 2-D design (n = 10 … 59, a point at a
+//!   time; `cargo bench --bench optim` prints the quasi-Newton figures), the local
+//!   quasi-Newton search takes 6.7 gradient evaluations per refit and ends at most 0.09
+//!   below the full search's log likelihood, the full search 75 gradient evaluations
+//!   (4 starts); a pattern search of the likelihood was measured at 37 evaluations per
+//!   local refit (from a mesh of 0.02 of the box) ending up to 1.7 below, and 455 for the
+//!   full search (mesh 0.1 down to 1e-3).
 //! - The kernel's exponential is `exp_neg` (2 ulp, branch-free, so that the loops over
 //!   pairs and points vectorise: the library `exp` took a quarter of the likelihood's time);
 //!   the points are stored by coordinate, the pair differences by dimension, and the
@@ -48,9 +48,7 @@
 //!   given the nearest point alone is far too loose with long length scales: three
 //!   quarters of the candidates still needed the exact variance).
 
-use super::pattern::{pattern_search, PatternOptions};
 use super::rng::SplitMix64;
-use std::convert::Infallible;
 
 /// Hyperparameters of the Matérn-5/2 ARD kernel and the noise.
 #[derive(Clone, Debug, PartialEq)]
@@ -518,24 +516,17 @@ pub struct HyperSearch {
     /// Random starts of the full search besides the warm and the default start
     /// (default 2).
     pub random_starts: usize,
-    /// Largest number of likelihood evaluations per start of the full search (default
-    /// 150; with [`HyperSearch::gradient`] each is one with the gradient, and a start
-    /// typically converges in 5 to 30).
+    /// Largest number of likelihood evaluations (each with the gradient) per start of the
+    /// full search (default 150; a start typically converges in 5 to 30).
     pub evals_per_start: usize,
-    /// Largest number of likelihood evaluations of the local search of [`refit_ml`]
-    /// (default 40; with the gradient it typically converges in 5 to 10).
+    /// Largest number of likelihood evaluations (each with the gradient) of the local
+    /// search of [`refit_ml`] (default 40; it typically converges in 5 to 10).
     pub local_evals: usize,
-    /// Initial mesh of the local pattern search ([`HyperSearch::gradient`] false),
-    /// fraction of the box's widths (default 0.02).
-    pub local_mesh: f64,
     /// [`super::bayes_minimize`] runs the full multi-start search ([`fit_ml`]) on the
     /// first model and then every `full_every`-th iteration, the local search from the
     /// previous hyperparameters ([`refit_ml`]) in between (default 8; 0 or 1: the full
     /// search every iteration).
     pub full_every: usize,
-    /// Maximise the likelihood by quasi-Newton with its analytic gradient (default true);
-    /// false: by pattern search (mesh 0.1 of the box for the full search, down to 1e-3).
-    pub gradient: bool,
 }
 
 impl Default for HyperSearch {
@@ -546,28 +537,14 @@ impl Default for HyperSearch {
             random_starts: 2,
             evals_per_start: 150,
             local_evals: 40,
-            local_mesh: 0.02,
             full_every: 8,
-            gradient: true,
         }
     }
 }
 
 impl HyperSearch {
-    /// Checks the box and the local search's mesh.
-    pub(crate) fn validate(&self) -> Result<(), String> {
-        self.validate_box()?;
-        if !(self.local_mesh > 0.0 && self.local_mesh <= 1.0) {
-            return Err(format!(
-                "hyperparameter local_mesh {} must be in (0, 1]",
-                self.local_mesh
-            ));
-        }
-        Ok(())
-    }
-
     /// Checks the box.
-    fn validate_box(&self) -> Result<(), String> {
+    pub(crate) fn validate(&self) -> Result<(), String> {
         let (ll, lh) = self.length_scale;
         let (gl, gh) = self.noise_ratio;
         if !(ll > 0.0 && ll < lh && lh.is_finite() && gl > 0.0 && gl < gh && gh.is_finite()) {
@@ -610,9 +587,16 @@ struct Pairs {
     alpha: Vec<f64>,
 }
 
-// Likelihood evaluations (without, with the gradient) of this thread, for the tests.
-#[cfg(test)]
+// Likelihood evaluations (without, with the gradient) of this thread.
 thread_local!(static EVALS: std::cell::Cell<(usize, usize)> = const { std::cell::Cell::new((0, 0)) });
+
+/// Marginal-likelihood evaluations made on this thread so far (by [`fit_ml`],
+/// [`refit_ml`] and so [`super::bayes_minimize`]): `(without, with the gradient)`. The
+/// machine-independent measure of the hyperparameter searches' effort: read it before
+/// and after a call (`cargo bench --bench optim` does).
+pub fn likelihood_evaluations() -> (usize, usize) {
+    EVALS.with(|c| c.get())
+}
 
 impl Pairs {
     fn new(x: &[Vec<f64>], d: usize) -> Self {
@@ -644,7 +628,6 @@ impl Pairs {
     /// Builds R at `theta` (and the derivative factors with `grad`), factorises it and
     /// returns `(lml, σf²)` of the concentrated likelihood; `w = L⁻¹ y` is left in `self.w`.
     fn factor(&mut self, theta: &[f64], y: &[f64], grad: bool) -> Option<(f64, f64)> {
-        #[cfg(test)]
         EVALS.with(|c| {
             let (v, g) = c.get();
             c.set(if grad { (v, g + 1) } else { (v + 1, g) })
@@ -986,44 +969,27 @@ fn theta_of(h: &GpHyper, d: usize) -> Option<Vec<f64>> {
 }
 
 /// Local maximisations of the concentrated likelihood from `starts` (quasi-Newton with
-/// the analytic gradient, or pattern search as before with
-/// [`HyperSearch::gradient`] false), at most `max_evals` likelihood evaluations each;
-/// the process at the best optimum found.
+/// the analytic gradient), at most `max_evals` likelihood evaluations each; the process
+/// at the best optimum found.
 fn search_ml(
     x: &[Vec<f64>],
     y: &[f64],
     search: &HyperSearch,
     starts: &[Vec<f64>],
     max_evals: usize,
-    initial_mesh: f64,
 ) -> Result<Gp, GpError> {
     let d = x[0].len();
     let bounds = search.bounds(d);
     let mut pairs = Pairs::new(x, d);
     let mut best: Option<(Vec<f64>, f64)> = None;
     for s in starts {
-        let found = if search.gradient {
-            let phi = |t: &[f64], g: &mut [f64]| {
-                let (l, _) = pairs.concentrated_grad(t, y, g)?;
-                g.iter_mut().for_each(|v| *v = -*v);
-                Some(-l)
-            };
-            quasi_newton(phi, s, &bounds, max_evals.max(1), GRAD_TOL, GAIN_TOL, 2.0)
-                .map(|(t, f, _)| (t, f))
-        } else {
-            let cost = |t: &[f64]| -> Result<f64, Infallible> {
-                Ok(pairs.concentrated(t, y).map_or(f64::NAN, |(l, _)| -l))
-            };
-            let opts = PatternOptions {
-                initial_mesh,
-                min_mesh: 1e-3f64.min(initial_mesh),
-                max_evals: max_evals.max(1),
-                ..Default::default()
-            };
-            pattern_search(cost, s, &bounds, &opts)
-                .ok()
-                .map(|r| (r.x, r.f))
+        let phi = |t: &[f64], g: &mut [f64]| {
+            let (l, _) = pairs.concentrated_grad(t, y, g)?;
+            g.iter_mut().for_each(|v| *v = -*v);
+            Some(-l)
         };
+        let found = quasi_newton(phi, s, &bounds, max_evals.max(1), GRAD_TOL, GAIN_TOL, 2.0)
+            .map(|(t, f, _)| (t, f));
         if let Some((t, f)) = found {
             if best.as_ref().map_or(true, |b| f < b.1) {
                 best = Some((t, f));
@@ -1065,7 +1031,7 @@ pub fn fit_ml(
     rng: &mut SplitMix64,
 ) -> Result<Gp, GpError> {
     let d = check_data(x, y, None)?;
-    search.validate_box().map_err(|_| GpError::InvalidHyper)?;
+    search.validate().map_err(|_| GpError::InvalidHyper)?;
     let bounds = search.bounds(d);
     let mut starts: Vec<Vec<f64>> = Vec::new();
     if let Some(s) = warm.and_then(|h| theta_of(h, d)) {
@@ -1082,13 +1048,12 @@ pub fn fit_ml(
                 .collect(),
         );
     }
-    search_ml(x, y, search, &starts, search.evals_per_start, 0.1)
+    search_ml(x, y, search, &starts, search.evals_per_start)
 }
 
 /// Refits the hyperparameters by a local search of the marginal likelihood from `warm`
-/// only (at most [`HyperSearch::local_evals`] likelihood evaluations; a pattern search
-/// from a mesh of [`HyperSearch::local_mesh`] with [`HyperSearch::gradient`] false): the
-/// cheap update after one more point. Without a usable `warm` (wrong dimension, zero
+/// only (at most [`HyperSearch::local_evals`] likelihood evaluations): the cheap update
+/// after one more point. Without a usable `warm` (wrong dimension, zero
 /// noise) it is [`fit_ml`].
 pub fn refit_ml(
     x: &[Vec<f64>],
@@ -1102,14 +1067,7 @@ pub fn refit_ml(
     let Some(start) = warm.and_then(|h| theta_of(h, d)) else {
         return fit_ml(x, y, search, warm, rng);
     };
-    search_ml(
-        x,
-        y,
-        search,
-        &[start],
-        search.local_evals,
-        search.local_mesh,
-    )
+    search_ml(x, y, search, &[start], search.local_evals)
 }
 
 #[cfg(test)]
@@ -1324,59 +1282,6 @@ mod tests {
                     );
                 }
             }
-        }
-    }
-
-    /// The effort and quality of the likelihood searches along a growing design (a point
-    /// added at a time, n = 10 … 59, as in a Bayesian optimisation): the local search
-    /// from the previous optimum against the full multi-start search, by quasi-Newton and
-    /// by pattern search. Prints; run with `cargo test --release --lib
-    /// likelihood_search_effort -- --ignored --nocapture`.
-    #[test]
-    #[ignore]
-    fn likelihood_search_effort() {
-        let f = |p: &[f64]| (6.0 * p[0]).sin() + (3.0 * p[1]).cos() * p[0];
-        let standardise = |x: &[Vec<f64>]| -> Vec<f64> {
-            let v: Vec<f64> = x.iter().map(|p| f(p)).collect();
-            let m = v.iter().sum::<f64>() / v.len() as f64;
-            let sd = (v.iter().map(|a| (a - m).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
-            v.iter().map(|a| (a - m) / sd).collect()
-        };
-        for gradient in [true, false] {
-            let mut rng = SplitMix64::new(5);
-            let search = HyperSearch {
-                gradient,
-                ..Default::default()
-            };
-            let mut x: Vec<Vec<f64>> = (0..9).map(|_| rng.unit_point(2)).collect();
-            let y = standardise(&x);
-            let mut warm = fit_ml(&x, &y, &search, None, &mut rng)
-                .unwrap()
-                .hyper()
-                .clone();
-            let count = || EVALS.with(|c| c.replace((0, 0)));
-            let (mut local, mut full, mut deficit) = ((0, 0), (0, 0), 0.0f64);
-            let fits = 50;
-            for _ in 0..fits {
-                x.push(rng.unit_point(2));
-                let y = standardise(&x);
-                count();
-                let loc = refit_ml(&x, &y, &search, Some(&warm), &mut rng).unwrap();
-                let cl = count();
-                let all = fit_ml(&x, &y, &search, Some(&warm), &mut rng).unwrap();
-                let cf = count();
-                local = (local.0 + cl.0, local.1 + cl.1);
-                full = (full.0 + cf.0, full.1 + cf.1);
-                deficit =
-                    deficit.max(all.log_marginal_likelihood() - loc.log_marginal_likelihood());
-                warm = loc.hyper().clone();
-            }
-            let per = |c: (usize, usize)| (c.0 as f64 / fits as f64, c.1 as f64 / fits as f64);
-            println!(
-                "likelihood search (gradient {gradient}): per fit, local {:?}, full {:?} (evaluations without, with gradient); local at most {deficit:.3} below full",
-                per(local),
-                per(full)
-            );
         }
     }
 }

@@ -1,4 +1,4 @@
-//! The C-ABI fuzzer of issue 6, shared by `tests/fuzz_abi.rs`: random sequences of the 34
+//! The C-ABI fuzzer, shared by `tests/fuzz_abi.rs`: random sequences of the 34
 //! FMI 2.0 CS functions of the real `Arm26.so` with random (valid, NULL, unknown, NaN/Inf,
 //! huge) arguments, checked against an independent model of the standard's calling
 //! sequence and the invariants of a well-behaved FMU.

@@ -27,7 +27,7 @@ use std::sync::Arc;
 /// Muscles the elbow movements use (the shoulder is locked).
 pub const ELBOW: [usize; 4] = [2, 3, 4, 5];
 
-/// Largest static-torque residual an equilibrium may keep [N m] (issue 5).
+/// Largest static-torque residual an equilibrium may keep [N m].
 pub const RESIDUAL_LIMIT: f64 = 1e-9;
 
 /// The stimulation minimising Σ(u_i − u_des)² over the four elbow muscles subject to zero
