@@ -5,6 +5,7 @@ use arm26::master::paper::experiments::{self, Report};
 use arm26::master::paper::control_setting::ControlParams;
 use arm26::master::output::summary;
 use arm26::master::Fmu;
+use arm26::master::files::RunDir;
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -109,6 +110,10 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
+    if let Err(e) = arm26::master::files::on_signals_clean_up() {
+        eprintln!("arm26: {e}");
+        std::process::exit(1);
+    }
     let result = match cli.command {
         Command::List => {
             for (name, what) in experiments::catalogue() {
@@ -148,14 +153,34 @@ fn main() {
     }
 }
 
-fn load(common: &Common) -> Result<(Arc<Fmu>, ControlParams), String> {
+/// Takes the output folder for this run (see [`RunDir`]): refused when it holds files of
+/// the user's, when another run writes into it, or when the parameter file lies inside it
+/// (a run replaces the whole folder).
+fn begin_run(common: &Common) -> Result<RunDir, String> {
+    let inside = |p: &Path, dir: &Path| {
+        let abs = |x: &Path| std::fs::canonicalize(x).unwrap_or_else(|_| x.to_path_buf());
+        abs(p).starts_with(abs(dir))
+    };
+    if common.out.exists() && inside(&common.params, &common.out) {
+        return Err(format!(
+            "--out {}: the parameter file {} lies inside it, and a run replaces the whole folder; choose another --out",
+            common.out.display(),
+            common.params.display()
+        ));
+    }
+    RunDir::begin(&common.out)
+}
+
+/// The control setting and the FMU; without --fmu one is packaged into `dir` from the
+/// library built with this program.
+fn load(common: &Common, dir: &Path) -> Result<(Arc<Fmu>, ControlParams), String> {
     let params = ControlParams::load(&common.params)?;
     let fmu_path = match &common.fmu {
         Some(p) => p.clone(),
         None => {
             let exe =
                 std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
-            let out = common.out.join("Arm26.fmu");
+            let out = dir.join("Arm26.fmu");
             arm26::master::fmu::package::write_fmu(&arm26::master::fmu::package::find_library(&exe), &out)?;
             out
         }
@@ -176,7 +201,8 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
         .as_deref()
         .map(arm26::master::paper::targets::Targets::load)
         .transpose()?;
-    let (fmu, params) = load(common)?;
+    let run = begin_run(common)?;
+    let (fmu, params) = load(common, run.path())?;
     let bar = indicatif::ProgressBar::new_spinner();
     bar.set_style(
         indicatif::ProgressStyle::with_template("{spinner} {elapsed:>4} {pos:>3} runs  {msg}")
@@ -189,15 +215,20 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     let rep: Report =
         experiments::reproduce(&fmu, &params, which, &mut progress).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    summary::write(&rep, &common.out)?;
-    write_figures(&rep, &common.out)?;
-    print!("{}", summary::summary_terminal(&rep));
+    summary::write(&rep, run.path())?;
+    write_figures(&rep, run.path())?;
+    let mut table = None;
     if let Some(t) = &targets {
-        let table = summary::table1(&rep, t);
-        let path = common.out.join("table1.md");
-        std::fs::write(&path, &table)
+        let text = summary::table1(&rep, t);
+        let path = run.path().join("table1.md");
+        std::fs::write(&path, &text)
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        print!("\n{table}");
+        table = Some(text);
+    }
+    let out = run.commit()?;
+    print!("{}", summary::summary_terminal(&rep));
+    if let Some(t) = table {
+        print!("\n{t}");
     }
     let simulated: f64 = rep
         .runs
@@ -209,7 +240,7 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
         "\n{} runs, {simulated:.1} s simulated in {wall:.2} s wall ({:.0} simulated s per s); wrote {}",
         rep.runs.len(),
         simulated / wall,
-        Path::new(&common.out).join("summary.md").display()
+        out.join("summary.md").display()
     );
     Ok(())
 }
@@ -240,7 +271,8 @@ fn calibrate(
         .map(arm26::master::paper::targets::Targets::load)
         .transpose()?;
     let start = std::time::Instant::now();
-    let (fmu, params) = load(common)?;
+    let run = begin_run(common)?;
+    let (fmu, params) = load(common, run.path())?;
     let budget = open_loop_fit::FitBudget {
         bayes: bayes_evals,
         ..open_loop_fit::FitBudget::default()
@@ -258,20 +290,18 @@ fn calibrate(
     )
     .map_err(|e| e.to_string())?;
     let md = calibration_report::markdown(&c, start.elapsed().as_secs_f64());
-    std::fs::create_dir_all(&common.out)
-        .map_err(|e| format!("cannot create {}: {e}", common.out.display()))?;
     let text = serde_json::to_string_pretty(&c.params).map_err(|e| e.to_string())? + "\n";
     for (path, body) in [
-        (common.out.join("calibration.md"), &md),
-        (common.out.join("control.json"), &text),
+        (run.path().join("calibration.md"), &md),
+        (run.path().join("control.json"), &text),
     ] {
         std::fs::write(&path, body).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
+    let out = run.commit()?;
     print!("{md}");
+    println!("wrote {}", out.display());
     if write {
-        std::fs::write(&common.params, &text)
-            .map_err(|e| format!("cannot write {}: {e}", common.params.display()))?;
-        println!("wrote {}", common.params.display());
+        write_parameter_file(&common.params, &text)?;
     }
     Ok(())
 }
@@ -300,7 +330,8 @@ fn explore(
     } else {
         explore::Grid::standard()
     };
-    let (fmu, params) = load(common)?;
+    let run = begin_run(common)?;
+    let (fmu, params) = load(common, run.path())?;
     let budget = open_loop_fit::FitBudget {
         bayes: bayes_evals,
         polish: 10,
@@ -327,8 +358,7 @@ fn explore(
     let x = explore::explore(&fmu, &params, &grid, &budget, refine, &progress)
         .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    let md = explore_report::write(&x, &common.out, start.elapsed().as_secs_f64())?;
-    print!("{md}");
+    let md = explore_report::write(&x, run.path(), start.elapsed().as_secs_f64())?;
     let Some(best) = x.ranked.first().filter(|b| b.error.is_none()) else {
         return Err("explore: every setting failed (see explore.csv)".into());
     };
@@ -351,12 +381,13 @@ fn explore(
         params.provenance
     );
     let text = serde_json::to_string_pretty(&p).map_err(|e| e.to_string())? + "\n";
-    let path = common.out.join("explore_best.json");
+    let path = run.path().join("explore_best.json");
     std::fs::write(&path, &text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let out = run.commit()?;
+    print!("{md}");
+    println!("wrote {}", out.display());
     if write {
-        std::fs::write(&common.params, &text)
-            .map_err(|e| format!("cannot write {}: {e}", common.params.display()))?;
-        println!("wrote {}", common.params.display());
+        write_parameter_file(&common.params, &text)?;
     }
     Ok(())
 }
@@ -365,20 +396,28 @@ fn sensitivity(common: &Common) -> Result<(), String> {
     use arm26::master::calibration::sensitivity;
     use arm26::master::output::figures;
     let start = std::time::Instant::now();
-    let (fmu, params) = load(common)?;
+    let run = begin_run(common)?;
+    let (fmu, params) = load(common, run.path())?;
     let x = sensitivity::sensitivity(&fmu, &params).map_err(|e| e.to_string())?;
     let md = sensitivity::markdown(&x, start.elapsed().as_secs_f64());
-    std::fs::create_dir_all(&common.out)
-        .map_err(|e| format!("cannot create {}: {e}", common.out.display()))?;
-    let path = common.out.join("sensitivity.md");
+    let path = run.path().join("sensitivity.md");
     std::fs::write(&path, &md).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     figures::bar_figure(
-        &common.out.join("sensitivity"),
+        &run.path().join("sensitivity"),
         "Relative sensitivity of the criteria to the control parameters",
         "S = (Δc/c) / (Δp/p)",
         &sensitivity::bars(&x),
     )
     .map_err(|e| e.to_string())?;
+    run.commit()?;
     print!("{md}");
+    Ok(())
+}
+
+/// Replaces the parameter file (`--write`): atomically and durably, so a full disk or a
+/// kill leaves the old file intact.
+fn write_parameter_file(path: &Path, text: &str) -> Result<(), String> {
+    arm26::master::files::write_atomic(path, text.as_bytes(), true)?;
+    println!("wrote {}", path.display());
     Ok(())
 }

@@ -8,10 +8,13 @@
 //! - [`paper`]: the paper's experiments, criteria, control setting and experimental targets.
 //! - [`calibration`]: the calibration (equilibria, open-loop fit, feedback gains), the
 //!   robustness search (`explore`) and the sensitivity analysis.
+//! - [`files`]: atomic writes, output folders a run owns, capped reads, clean-up on
+//!   signals.
 //! - [`output`]: figures, the paper's figures, heat maps, the summary and the reports.
 
 pub mod calibration;
 pub mod cosim;
+pub mod files;
 pub mod fmu;
 pub mod output;
 pub mod paper;
