@@ -344,7 +344,7 @@ fn strict_mode_turns_deviations_into_failures() {
 /// Rewrites the corpus from a real serialized state (run by hand after a change of the
 /// serialization format: `cargo test --release --test fuzz_abi -- --ignored regenerate`).
 #[test]
-#[ignore]
+#[ignore = "rewrites the corpus in tests/data/fuzz: cargo test --release --test fuzz_abi regenerate_corpus -- --ignored"]
 fn regenerate_corpus() {
     let _guard = FMU_LOCK.lock().unwrap_or_else(|p| p.into_inner());
     let t = target();

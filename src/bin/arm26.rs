@@ -23,9 +23,11 @@ struct Cli {
 
 #[derive(clap::Args)]
 struct Common {
-    /// Control parameter file (JSON; see params/control.json for every field and its source).
-    #[arg(long, default_value = "params/control.json")]
-    params: PathBuf,
+    /// Control parameter file (JSON; see params/control.json for every field and its
+    /// source). Default: the setting built into this program (params/control.json at build
+    /// time), so the program runs from any directory.
+    #[arg(long)]
+    params: Option<PathBuf>,
     /// The FMU to load; by default one is packaged from the library built with this program.
     #[arg(long)]
     fmu: Option<PathBuf>,
@@ -161,12 +163,14 @@ fn begin_run(common: &Common) -> Result<RunDir, String> {
         let abs = |x: &Path| std::fs::canonicalize(x).unwrap_or_else(|_| x.to_path_buf());
         abs(p).starts_with(abs(dir))
     };
-    if common.out.exists() && inside(&common.params, &common.out) {
-        return Err(format!(
-            "--out {}: the parameter file {} lies inside it, and a run replaces the whole folder; choose another --out",
-            common.out.display(),
-            common.params.display()
-        ));
+    if let Some(params) = common.params.as_deref().filter(|_| common.out.exists()) {
+        if inside(params, &common.out) {
+            return Err(format!(
+                "--out {}: the parameter file {} lies inside it, and a run replaces the whole folder; choose another --out",
+                common.out.display(),
+                params.display()
+            ));
+        }
     }
     RunDir::begin(&common.out)
 }
@@ -174,7 +178,10 @@ fn begin_run(common: &Common) -> Result<RunDir, String> {
 /// The control setting and the FMU; without --fmu one is packaged into `dir` from the
 /// library built with this program.
 fn load(common: &Common, dir: &Path) -> Result<(Arc<Fmu>, ControlParams), String> {
-    let params = ControlParams::load(&common.params)?;
+    let params = match &common.params {
+        Some(p) => ControlParams::load(p)?,
+        None => ControlParams::builtin()?,
+    };
     let fmu_path = match &common.fmu {
         Some(p) => p.clone(),
         None => {
@@ -259,12 +266,9 @@ fn calibrate(
 ) -> Result<(), String> {
     use arm26::master::calibration::{calibrate, open_loop_fit};
     use arm26::master::output::calibration_report;
-    if bayes_evals < 10 {
-        return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
-    }
-    if pattern_evals == 0 {
-        return Err("--pattern-evals 0: at least 1".into());
-    }
+    check_write(common, write)?;
+    check_count("--bayes-evals", bayes_evals, 10, MAX_BAYES_EVALS)?;
+    check_count("--pattern-evals", pattern_evals, 1, 100_000)?;
     let targets = common
         .targets
         .as_deref()
@@ -301,7 +305,7 @@ fn calibrate(
     print!("{md}");
     println!("wrote {}", out.display());
     if write {
-        write_parameter_file(&common.params, &text)?;
+        write_parameter_file(common, &text)?;
     }
     Ok(())
 }
@@ -316,11 +320,11 @@ fn explore(
 ) -> Result<(), String> {
     use arm26::master::calibration::{explore, open_loop_fit};
     use arm26::master::output::explore_report;
-    if bayes_evals < 10 {
-        return Err(format!("--bayes-evals {bayes_evals}: at least 10"));
-    }
-    if !(fit_dt.is_finite() && fit_dt > 0.0 && fit_dt <= 0.1) {
-        return Err(format!("--fit-dt {fit_dt}: must be in (0, 0.1] s"));
+    check_write(common, write)?;
+    check_count("--bayes-evals", bayes_evals, 10, MAX_BAYES_EVALS)?;
+    check_count("--refine", refine, 0, 100)?;
+    if !(fit_dt.is_finite() && (1e-4..=0.1).contains(&fit_dt)) {
+        return Err(format!("--fit-dt {fit_dt:e}: must be in [1e-4, 0.1] s"));
     }
     let start = std::time::Instant::now();
     let grid = if let Some(l) = levels {
@@ -387,7 +391,7 @@ fn explore(
     print!("{md}");
     println!("wrote {}", out.display());
     if write {
-        write_parameter_file(&common.params, &text)?;
+        write_parameter_file(common, &text)?;
     }
     Ok(())
 }
@@ -414,9 +418,39 @@ fn sensitivity(common: &Common) -> Result<(), String> {
     Ok(())
 }
 
+/// Most simulations of one open-loop Bayesian optimisation (`--bayes-evals`): its Gaussian
+/// process costs O(n³) per step, and 1000 is already twenty times the default.
+const MAX_BAYES_EVALS: usize = 1000;
+
+/// Refuses a count option outside [lo, hi], naming it.
+fn check_count(flag: &str, n: usize, lo: usize, hi: usize) -> Result<(), String> {
+    if (lo..=hi).contains(&n) {
+        Ok(())
+    } else {
+        Err(format!("{flag} {n}: must be in [{lo}, {hi}]"))
+    }
+}
+
+/// `--write` needs a parameter file to replace: checked before any work.
+fn check_write(common: &Common, write: bool) -> Result<(), String> {
+    if write && common.params.is_none() {
+        return Err(
+            "--write replaces the file given with --params; give --params FILE (without it the built-in setting is used and the results go to --out only)"
+                .into(),
+        );
+    }
+    Ok(())
+}
+
 /// Replaces the parameter file (`--write`): atomically and durably, so a full disk or a
 /// kill leaves the old file intact.
-fn write_parameter_file(path: &Path, text: &str) -> Result<(), String> {
+fn write_parameter_file(common: &Common, text: &str) -> Result<(), String> {
+    let Some(path) = &common.params else {
+        return Err(
+            "--write replaces the file given with --params; without --params the built-in setting was used (the results are in --out)"
+                .into(),
+        );
+    };
     arm26::master::files::write_atomic(path, text.as_bytes(), true)?;
     println!("wrote {}", path.display());
     Ok(())

@@ -21,6 +21,8 @@ pub enum MasterError {
     Fmu(ImportError),
     /// A bad setting, named.
     Config(String),
+    /// A run of an experiment failed: its name, and why.
+    Run(String, Box<MasterError>),
 }
 
 impl fmt::Display for MasterError {
@@ -28,6 +30,7 @@ impl fmt::Display for MasterError {
         match self {
             Self::Fmu(e) => write!(f, "{e}"),
             Self::Config(s) => f.write_str(s),
+            Self::Run(name, e) => write!(f, "run {name}: {e}"),
         }
     }
 }

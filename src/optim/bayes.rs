@@ -57,33 +57,28 @@
 //!   once (see [`super::OptimError`]).
 //!
 //! Cost per iteration (the optimiser's own time; it runs thousands of times in
-//! `arm26 explore`, 30–60 evaluations of ~10 ms simulations each). Measured by the
-//! ignored test `optim_overhead` (the tracking-like cost as `fit_open_loop` calls it: a
-//! start point and 8 initial points, seeds 1–10, wall and thread CPU time outside the
-//! callback) on this 2-core machine, shared:
+//! `arm26 explore`, 30–60 evaluations of ~10 ms simulations each). `cargo bench --bench
+//! optim` measures it on the tracking-like cost as `fit_open_loop` calls it (a start point
+//! and 8 initial points, seeds 1–10, wall and thread CPU time outside the callback). On
+//! this 2-core machine, shared, the defaults were measured at 0.90–0.94 ms per iteration
+//! (CPU 0.59–0.73 ms), 0.032–0.034 s per fit of 45 evaluations, and 1.3–1.6 ms (CPU
+//! 1.04–1.14 ms), 0.067–0.081 s per fit of 60 (two runs; wall time per iteration at
+//! n = 44: 1.7 ms, at n = 59: 2.7–3.6 ms).
 //!
-//! | settings | 45 evaluations: per iteration, per fit        | 60 evaluations                           |
-//! |----------|-----------------------------------------------|------------------------------------------|
-//! | before   | 6.7–8.3 ms (CPU 5.5–6.4 ms), 0.24–0.30 s      | 10.3–13.0 ms (CPU 8.6–9.8 ms), 0.52–0.66 s |
-//! | default  | 0.90–0.94 ms (CPU 0.59–0.73 ms), 0.032–0.034 s | 1.3–1.6 ms (CPU 1.04–1.14 ms), 0.067–0.081 s |
-//!
-//! (two runs, the machine busier in the second; wall time per iteration at n = 44:
-//! 1.7 ms, at n = 59: 2.7–3.6 ms. The code before this work, with `nalgebra` and its own
-//! settings: 11.0 ms CPU per iteration, 0.40 s per 45-evaluation fit, 0.79 s per
-//! 60-evaluation fit.)
-//!
-//! The previous design (still reachable: [`HyperSearch::full_every`] 1,
-//! [`HyperSearch::gradient`] false, [`BayesOptions::candidates`] 2000,
-//! [`BayesOptions::refine_gradient`] false, [`BayesOptions::refine_evals`] 100) spent its
-//! time in the multi-start pattern search of the likelihood at every iteration (4 starts,
-//! some 450 likelihood evaluations), then in the EI of 2000 candidates (the far-tail Mills
-//! ratio alone, a chain of 120 divisions per candidate, took a third of the time once the
-//! likelihood was fast: now forward recurrences, [`expected_improvement`]) and 4 pattern searches of up
-//! to 100 evaluations. What the changes bought, in the order made (same machine):
+//! The earlier settings (the multi-start pattern search of the likelihood at every
+//! iteration, 2000 candidates, 4 refinements by pattern search of up to 100 evaluations)
+//! were measured at 6.7–8.3 ms per iteration (CPU 5.5–6.4 ms), 0.24–0.30 s per fit of 45
+//! evaluations, and 10.3–13.0 ms (CPU 8.6–9.8 ms), 0.52–0.66 s per fit of 60; the
+//! `nalgebra` version before them at 11.0 ms CPU per iteration, 0.40 s and 0.79 s per fit.
+//! That time went into the pattern search of the likelihood (4 starts, some 450 likelihood
+//! evaluations), then into the EI of 2000 candidates (the far-tail Mills ratio alone, a
+//! chain of 120 divisions per candidate, took a third of the time once the likelihood was
+//! fast: now forward recurrences, [`expected_improvement`]) and the refinements. What each
+//! change bought (same machine):
 //!
 //! | change (cumulative; CPU per iteration, 45 evaluations, seeds 1–5)            |         |
 //! |------------------------------------------------------------------------------|---------|
-//! | the code before                                                              | 11.0 ms |
+//! | the `nalgebra` version                                                       | 11.0 ms |
 //! | flat storage, hand-written Cholesky, no allocation in the likelihood         | 10.0 ms |
 //! | quasi-Newton likelihood search; local, full only every 8 iterations          | 5.4 ms  |
 //! | the Mills ratio by forward recurrences                                       | 4.2 ms  |
@@ -95,28 +90,29 @@
 //! evaluations every 8 iterations, costs more than the 7 local ones of about 7 in
 //! between), a sixth each in the candidates and in the refinements.
 //!
-//! Accuracy: the ignored test `optim_quality` runs the four test problems over seeds
-//! 1–24 with both settings (error of the best value, relative for the tracking cost;
-//! evaluations until within the tests' tolerance; seeds that never got there):
+//! Accuracy: `cargo bench --bench optim` also runs the four test problems over seeds 1–24
+//! (`ARM26_BENCH_OPTIM_SEEDS` for another number; error of the best value, relative for
+//! the tracking cost; evaluations until within the tests' tolerance; seeds that never got
+//! there). The defaults against the earlier settings (same seeds):
 //!
 //! | problem (budget, tolerance)   | settings | error: median, geometric mean, largest | evaluations: median, largest (never) |
 //! |-------------------------------|----------|----------------------------------------|--------------------------------------|
-//! | Branin (40, 0.01)             | before   | 9.1e-6, 8.6e-6, 2.3e-4                 | 26, 30                               |
+//! | Branin (40, 0.01)             | earlier  | 9.1e-6, 8.6e-6, 2.3e-4                 | 26, 30                               |
 //! |                               | default  | 1.9e-5, 1.3e-5, 1.6e-4                 | 24, 31                               |
-//! | tracking (60, 1e-4 relative)  | before   | 9.5e-7, 1.1e-6, 1.1e-5                 | 36, 41                               |
+//! | tracking (60, 1e-4 relative)  | earlier  | 9.5e-7, 1.1e-6, 1.1e-5                 | 36, 41                               |
 //! |                               | default  | 1.6e-6, 1.3e-6, 7.2e-6                 | 36, 46                               |
-//! | tracking, log (60, 5e-2)      | before   | 2.0e-2, 1.1e-2, 2.1e-1                 | 41, 57 (4)                           |
+//! | tracking, log (60, 5e-2)      | earlier  | 2.0e-2, 1.1e-2, 2.1e-1                 | 41, 57 (4)                           |
 //! |                               | default  | 3.5e-3, 1.9e-3, 5.7e-2                 | 41, 58 (1)                           |
-//! | Rosenbrock + 1e-4 (80, 1e-3)  | before   | 4.6e-5, 4.5e-5, 1.3e-3                 | 51, 66 (1)                           |
+//! | Rosenbrock + 1e-4 (80, 1e-3)  | earlier  | 4.6e-5, 4.5e-5, 1.3e-3                 | 51, 66 (1)                           |
 //! |                               | default  | 4.5e-5, 3.3e-5, 3.6e-4                 | 51, 75                               |
 //!
-//! The code before this work gave the same as "before" within the seeds' noise (it
-//! differs in rounding only): medians within a factor 1.5, geometric means within 15 %,
-//! as many seeds failing. Differences of this size change with the seeds drawn (on Branin and the tracking cost
-//! over 60 seeds: geometric mean error 8.7e-6 vs 1.0e-5 and 1.3e-6 vs 1.6e-6, evaluations
-//! to tolerance median 26 vs 25 and 31 vs 31). Candidates 250, 500 and 2000, 2 to 8
-//! refined, and the full search every 4 or 16 iterations instead of 8 measured alike
-//! within that noise; the full search every iteration was no better.
+//! The `nalgebra` version gave the same as the earlier settings within the seeds' noise
+//! (it differs in rounding only): medians within a factor 1.5, geometric means within
+//! 15 %, as many seeds failing. Differences of this size change with the seeds drawn (on
+//! Branin and the tracking cost over 60 seeds: geometric mean error 8.7e-6 vs 1.0e-5 and
+//! 1.3e-6 vs 1.6e-6, evaluations to tolerance median 26 vs 25 and 31 vs 31). Candidates
+//! 250, 500 and 2000, 2 to 8 refined, and the full search every 4 or 16 iterations instead
+//! of 8 measured alike within that noise; the full search every iteration was no better.
 
 use super::gp::{fit_ml, quasi_newton, refit_ml, Gp, GpHyper, HyperSearch};
 use super::pattern::{pattern_search, PatternOptions};
@@ -146,17 +142,17 @@ pub struct BayesOptions {
     pub ei_tol: f64,
     /// Consecutive iterations with EI below `ei_tol` before stopping (default 3).
     pub ei_patience: usize,
-    /// Random candidates per acquisition search (default 250; 2000 before).
+    /// Random candidates per acquisition search (default 250).
     pub candidates: usize,
     /// Every `exploit_every`-th iteration evaluates the minimiser of the posterior mean
     /// instead of the EI maximiser (0: never; default 5).
     pub exploit_every: usize,
     /// Best candidates refined by a local search on EI (default 4).
     pub refine: usize,
-    /// Evaluations of EI (or of the mean) per refinement (default 30; 100 before).
+    /// Evaluations of EI (or of the mean) per refinement (default 30).
     pub refine_evals: usize,
     /// Refine by quasi-Newton on EI's analytic gradient (default true); false: by pattern
-    /// search from a mesh of 0.02 down to 1e-6, as before.
+    /// search from a mesh of 0.02 down to 1e-6.
     pub refine_gradient: bool,
     /// Smallest distance (unit box) of a new point to the evaluated ones (default 1e-6).
     pub min_distance: f64,
@@ -1089,214 +1085,5 @@ mod tests {
         let r = bayes_minimize(|_: &[f64]| ok(2.0), &[(0.0, 1.0), (0.0, 1.0)], &opts).unwrap();
         assert!(r.stop.contains("ei_tol"), "{}", r.stop);
         assert!(r.evaluations < 15, "{}", r.evaluations);
-    }
-
-    /// The settings before the per-iteration cost was cut: the full multi-start pattern
-    /// search of the likelihood every iteration, 2000 candidates, 4 refined by pattern
-    /// search of up to 100 evaluations.
-    fn before_options() -> BayesOptions {
-        BayesOptions {
-            candidates: 2000,
-            refine: 4,
-            refine_evals: 100,
-            refine_gradient: false,
-            hyper: HyperSearch {
-                full_every: 1,
-                gradient: false,
-                ..HyperSearch::default()
-            },
-            ..BayesOptions::default()
-        }
-    }
-
-    /// CPU time of this thread [s] from `/proc/thread-self/schedstat`, None where that is
-    /// unavailable. Updated at scheduler ticks only: good for totals of many
-    /// milliseconds, not for one iteration.
-    fn cpu_now() -> Option<f64> {
-        let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-        Some(s.split_whitespace().next()?.parse::<f64>().ok()? * 1e-9)
-    }
-
-    /// One run on the tracking-like cost: the wall time before each evaluation (from the
-    /// return of the previous call to the start of this one; index = points already
-    /// evaluated), the total wall and CPU time spent outside the callback, and the best
-    /// value.
-    fn timed_run(opts: &BayesOptions) -> (Vec<f64>, f64, Option<f64>, f64) {
-        let bounds = [(0.005, 1.0), (0.1, 0.7)];
-        let mut gaps = Vec::new();
-        let mut inside = 0.0;
-        let mut best = f64::INFINITY;
-        let (c0, t0) = (cpu_now(), std::time::Instant::now());
-        let mut last = std::time::Instant::now();
-        let cost = |x: &[f64]| {
-            let start = std::time::Instant::now();
-            gaps.push((start - last).as_secs_f64());
-            let v = tracking(x);
-            best = best.min(v);
-            last = std::time::Instant::now();
-            inside += (last - start).as_secs_f64();
-            ok(v)
-        };
-        bayes_minimize(cost, &bounds, opts).unwrap();
-        let wall = t0.elapsed().as_secs_f64() - inside;
-        let cpu = cpu_now().zip(c0).map(|(c1, c0)| c1 - c0 - inside);
-        (gaps, wall, cpu, best)
-    }
-
-    /// Per-iteration overhead of `bayes_minimize` (time outside the cost function) on the
-    /// tracking-like cost, as `fit_open_loop` calls it (a start point, 8 initial points),
-    /// 45 and 60 evaluations, seeds 1–10, with the settings before and the defaults. Not a
-    /// timed assertion: run with `cargo test --release --lib optim_overhead -- --ignored
-    /// --nocapture`.
-    #[test]
-    #[ignore]
-    fn optim_overhead() {
-        let f_star = tracking_minimum();
-        for (name, base) in [
-            ("before", before_options()),
-            ("default", BayesOptions::default()),
-        ] {
-            for max_evals in [45usize, 60] {
-                let seeds = 1..=10u64;
-                let runs = seeds.clone().count() as f64;
-                let (mut per_n, mut wall, mut cpu, mut worst) =
-                    (vec![0.0; max_evals], 0.0, Some(0.0), 0.0f64);
-                for seed in seeds {
-                    let opts = BayesOptions {
-                        initial: 8,
-                        max_evals,
-                        seed,
-                        start: vec![vec![0.3, 0.4]],
-                        ..base.clone()
-                    };
-                    let (g, w, c, best) = timed_run(&opts);
-                    for (k, v) in g.iter().enumerate() {
-                        per_n[k] += v / runs;
-                    }
-                    wall += w / runs;
-                    cpu = cpu.zip(c).map(|(a, b)| a + b / runs);
-                    worst = worst.max(best / f_star - 1.0);
-                }
-                let iterations = (max_evals - 9) as f64;
-                let at = |n: usize| per_n[n] * 1e3;
-                let cpu_text = cpu.map_or("n/a".into(), |c| {
-                    format!("{:.3} ms/iteration, {:.4} s/fit", c / iterations * 1e3, c)
-                });
-                println!(
-                    "optim_overhead [{name}] {max_evals} evaluations: wall {:.3} ms/iteration, {:.4} s/fit; CPU {cpu_text}; wall at n = 10, 20, 30, 40, {}: {:.3} {:.3} {:.3} {:.3} {:.3} ms; worst f/f* − 1 {worst:.2e}",
-                    wall / iterations * 1e3,
-                    wall,
-                    max_evals - 1,
-                    at(10),
-                    at(20),
-                    at(30),
-                    at(40),
-                    at(max_evals - 1)
-                );
-            }
-        }
-    }
-
-    /// The test problems over many seeds, with the settings before and the defaults: the
-    /// final error (median, geometric mean, largest), the evaluations until within the
-    /// tests' tolerance (median, largest) and the seeds that never got there. Run with
-    /// `cargo test --release --lib optim_quality -- --ignored --nocapture` (`SEEDS=n`
-    /// for another number of seeds than 24).
-    #[test]
-    #[ignore]
-    fn optim_quality() {
-        let seeds: u64 = std::env::var("SEEDS")
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(24);
-        let f_star = tracking_minimum();
-        type Cost = fn(&[f64]) -> f64;
-        // Name, cost, bounds, budget, minimum, tolerance, relative, log transform.
-        type Problem = (
-            &'static str,
-            Cost,
-            [(f64, f64); 2],
-            usize,
-            f64,
-            f64,
-            bool,
-            bool,
-        );
-        let rosen: Cost = |x| rosenbrock(x) + 1e-4;
-        let problems: [Problem; 4] = [
-            (
-                "branin",
-                branin,
-                [(-5.0, 10.0), (0.0, 15.0)],
-                40,
-                0.397_887,
-                0.01,
-                false,
-                false,
-            ),
-            (
-                "tracking",
-                tracking,
-                [(0.005, 1.0), (0.1, 0.7)],
-                60,
-                f_star,
-                1e-4,
-                true,
-                false,
-            ),
-            (
-                "tracking (log)",
-                tracking,
-                [(0.005, 1.0), (0.1, 0.7)],
-                60,
-                f_star,
-                5e-2,
-                true,
-                true,
-            ),
-            (
-                "rosenbrock",
-                rosen,
-                [(-2.0, 2.0), (-1.0, 3.0)],
-                80,
-                1e-4,
-                1e-3,
-                false,
-                false,
-            ),
-        ];
-        for (name, base) in [
-            ("before", before_options()),
-            ("default", BayesOptions::default()),
-        ] {
-            for (pname, f, b, budget, target, tol, relative, log) in problems {
-                let scale = if relative { 1.0 / target } else { 1.0 };
-                let (mut errs, mut at) = (Vec::new(), Vec::new());
-                for seed in 1..=seeds {
-                    let opts = BayesOptions {
-                        max_evals: budget,
-                        seed,
-                        log_transform: log,
-                        ..base.clone()
-                    };
-                    let r = bayes_minimize(|x: &[f64]| ok(f(x)), &b, &opts).unwrap();
-                    errs.push((r.f - target) * scale);
-                    at.push(evals_to(&r, target, tol / scale));
-                }
-                errs.sort_by(f64::total_cmp);
-                let geo =
-                    (errs.iter().map(|e| e.max(1e-12).ln()).sum::<f64>() / errs.len() as f64).exp();
-                let mut reached: Vec<usize> = at.iter().flatten().copied().collect();
-                reached.sort_unstable();
-                println!(
-                    "optim_quality [{name}] {pname}, {seeds} seeds: error median {:.1e}, geometric mean {geo:.1e}, largest {:.1e}; within {tol:e} after median {:?}, largest {:?} evaluations, never in {}",
-                    errs[errs.len() / 2],
-                    errs[errs.len() - 1],
-                    reached.get(reached.len() / 2),
-                    reached.last(),
-                    at.iter().filter(|a| a.is_none()).count()
-                );
-            }
-        }
     }
 }

@@ -107,6 +107,10 @@ pub struct Grid {
     pub levels: [Vec<f64>; 5],
 }
 
+/// Most settings of one `explore` grid: 10 000 settings are about an hour and a half of
+/// CPU on two cores; larger sweeps belong on a cluster.
+pub const MAX_SETTINGS: usize = 10_000;
+
 impl Grid {
     /// The default sweep: 6 × 3 × 5 × 2 × 3 = 540 settings. u_des,dec is given relative to
     /// u_des (½, 1, 2 ×), the robot inertia spans the 0–0.15 kg m², the start
@@ -138,7 +142,7 @@ impl Grid {
     }
 
     /// The standard grid with some axes replaced: `spec` is a space-separated list of
-    /// `axis=v1,v2,…` (axes as in [`AXES`]; u_des_dec as multiples of u_des). Errors name
+    /// `axis=v1,v2,…` (axes as in [`AXES`]; at most [`MAX_SETTINGS`] settings in all; u_des_dec as multiples of u_des). Errors name
     /// the bad item.
     pub fn with_levels(spec: &str) -> Result<Self, String> {
         let mut g = Self::standard();
@@ -162,6 +166,14 @@ impl Grid {
                 })
                 .collect::<Result<Vec<f64>, String>>()?;
             g.levels[k] = v;
+        }
+        let n: u128 = g.levels.iter().map(|l| l.len() as u128).product();
+        if n > MAX_SETTINGS as u128 {
+            let sizes: Vec<String> = g.levels.iter().map(|l| l.len().to_string()).collect();
+            return Err(format!(
+                "--levels {spec:?}: {} = {n} settings, more than {MAX_SETTINGS} (each costs an open-loop fit of three movements and 45 simulations, about 0.5 s of CPU)",
+                sizes.join(" × ")
+            ));
         }
         Ok(g)
     }

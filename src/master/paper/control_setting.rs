@@ -1,12 +1,16 @@
 //! The control parameters of the experiments, read from a JSON file (`params/control.json`
-//! by default; spec §9 assumptions where the paper gives no number). Every value is checked
-//! on load and an error names the field.
+//! by default, built into the program as [`ControlParams::builtin`]; spec §9 assumptions
+//! where the paper gives no number). The file is read with a size cap, unknown fields are
+//! refused, and every value is checked on load against a range that keeps the runs inside
+//! what the FMU accepts and what memory holds; an error names the field, its value and its
+//! range.
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// One movement (start/end posture, co-contraction, open-loop acceleration phase).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Movement {
     /// Start elbow angle [°].
     pub start_deg: f64,
@@ -33,6 +37,7 @@ pub struct Movement {
 
 /// Spindle reflex gains (eq. 4) and the two delays of the paper.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Reflex {
     /// k_p [–].
     pub kp: f64,
@@ -46,6 +51,7 @@ pub struct Reflex {
 
 /// Joint PD feedback of the torque-driven comparison (Bhanpuri 2014: 100 ms).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TorqueFeedback {
     /// Stiffness [N m/rad].
     pub kp: f64,
@@ -57,6 +63,7 @@ pub struct TorqueFeedback {
 
 /// All control parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ControlParams {
     /// Where the numbers come from.
     pub provenance: String,
@@ -91,25 +98,75 @@ pub struct ControlParams {
     pub duration: f64,
 }
 
+/// Largest parameter file read [bytes] (the committed one is about 3 KB).
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// Most communication steps of one run (`duration / dt`): a recorded step holds about
+/// 180 columns of 8 bytes, so one run stays below 300 MB and the 45 runs of `reproduce`,
+/// which are kept for the figures, within a few GB only at the cap's extreme.
+pub const MAX_STEPS_PER_RUN: f64 = 200_000.0;
+
+/// A number as an error shows it: plain for ordinary magnitudes, scientific otherwise (so
+/// 1e308 is not printed with 300 digits).
+pub fn show(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || (1e-4..1e6).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// The check of one field: finite and in [lo, hi]; the error names the field, its value
+/// and its range.
+fn in_range(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} = {} must be in [{}, {}]",
+            show(v),
+            show(lo),
+            show(hi)
+        ))
+    }
+}
+
 impl ControlParams {
+    /// The committed `params/control.json`, built into the program: the default of every
+    /// command, so a copied or installed binary runs from any directory.
+    pub fn builtin() -> Result<Self, String> {
+        Self::parse(include_str!("../../../params/control.json"))
+            .map_err(|e| format!("the built-in control setting: {e}"))
+    }
+
+    /// Parses and checks the text of a parameter file (a UTF-8 byte-order mark is allowed).
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let p: Self = serde_json::from_str(text).map_err(|e| e.to_string())?;
+        p.check()?;
+        Ok(p)
+    }
+
     /// Reads and checks a parameter file.
     pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let p: Self =
-            serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-        p.check().map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok(p)
+        let text = crate::master::files::read_capped(path, MAX_FILE_BYTES)?;
+        Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
 
     /// Checks every value; the error names the field.
     pub fn check(&self) -> Result<(), String> {
-        let in_range = |name: &str, v: f64, lo: f64, hi: f64| -> Result<(), String> {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(format!("{name} = {v} must be in [{lo}, {hi}]"))
-            }
-        };
+        // the run-wide fields first: the movements' ranges depend on them
+        in_range("dt", self.dt, 1e-5, 0.01)?;
+        in_range("duration", self.duration, 0.5, 10.0)?;
+        let steps = (self.duration / self.dt).round();
+        if steps > MAX_STEPS_PER_RUN {
+            return Err(format!(
+                "duration / dt = {} / {} = {steps} communication steps per run, more than the {MAX_STEPS_PER_RUN} that keep a run's recording in memory; take a larger dt or a shorter duration",
+                show(self.duration),
+                show(self.dt)
+            ));
+        }
         for (m, name) in [
             (&self.flexion, "flexion"),
             (&self.flexion_dynamic, "flexion_dynamic"),
@@ -141,10 +198,38 @@ impl ControlParams {
             0.0,
             0.5,
         )?;
+        in_range("torque_feedback.kp", self.torque_feedback.kp, -1e3, 1e3)?;
+        in_range("torque_feedback.kd", self.torque_feedback.kd, -1e3, 1e3)?;
         in_range("robot_inertia", self.robot_inertia, 0.0, 1.0)?;
         in_range("robot_damping", self.robot_damping, 0.0, 5.0)?;
-        in_range("dt", self.dt, 1e-5, 0.01)?;
-        in_range("duration", self.duration, 0.5, 10.0)?;
+        // the FMU's extra_inertia and extra_damping inputs accept ±10 kg m² and ±100 N m s/rad;
+        // an inertia decrease may not take more than the robot and the forearm carry
+        in_range(
+            "static_perturbations[0] (inertia increase)",
+            self.static_perturbations[0],
+            0.0,
+            1.0,
+        )?;
+        in_range(
+            "static_perturbations[1] (inertia decrease)",
+            self.static_perturbations[1],
+            -self.robot_inertia - 0.05,
+            0.0,
+        )?;
+        in_range(
+            "static_perturbations[2] (damping increase)",
+            self.static_perturbations[2],
+            0.0,
+            5.0,
+        )?;
+        in_range(
+            "static_perturbations[3] (damping decrease)",
+            self.static_perturbations[3],
+            -5.0,
+            0.0,
+        )?;
+        // the FMU's external_torque input accepts ±1000 N m; a human elbow makes about ±100
+        in_range("impulse_torque", self.impulse_torque, -100.0, 100.0)?;
         in_range("impulse_fraction", self.impulse_fraction, 0.0, 1.0)?;
         in_range("impulse_duration", self.impulse_duration, 0.0, 0.5)?;
         Ok(())

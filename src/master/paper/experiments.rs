@@ -132,7 +132,8 @@ impl Ctx<'_> {
         description: &str,
         sign: f64,
     ) -> Result<RunResult, MasterError> {
-        let r = cosim::run(self.fmu, spec)?;
+        let r = cosim::run(self.fmu, spec)
+            .map_err(|e| MasterError::Run(spec.name.clone(), Box::new(e)))?;
         let c = criteria::evaluate(&r.trace, sign);
         report.runs.push(Run {
             name: spec.name.clone(),

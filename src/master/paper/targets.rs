@@ -6,7 +6,9 @@
 //! Format (header exactly as below, one row per case, all four cases once):
 //! `case,dv0_mean,dv0_sd,dd_mean,dd_sd,provenance` with `case` one of `inertia_plus`,
 //! `inertia_minus`, `damping_plus`, `damping_minus`; velocities in °/s, dysmetria in °; the
-//! SDs are the larger of the (possibly asymmetric) bars, > 0.
+//! SDs are the larger of the (possibly asymmetric) bars, at least
+//! [`MIN_SD_EARLY_VELOCITY`] and [`MIN_SD_DYSMETRIA`]. A field that holds a comma is
+//! quoted; a row with more or fewer fields is refused, naming the row and the column.
 
 use std::path::Path;
 
@@ -19,6 +21,14 @@ pub const CASES: [&str; 4] = [
 ];
 
 const HEADER: &str = "case,dv0_mean,dv0_sd,dd_mean,dd_sd,provenance";
+
+/// Smallest accepted SD of an early-velocity difference [°/s]: a tenth of a degree per
+/// second is below what a velocity digitised from a published figure resolves, and eq. 5
+/// divides by the SD (a 1e-300 SD made a case infinite).
+pub const MIN_SD_EARLY_VELOCITY: f64 = 0.1;
+
+/// Smallest accepted SD of a dysmetria difference [°], for the same reason.
+pub const MIN_SD_DYSMETRIA: f64 = 0.01;
 
 /// Target of one case.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,50 +57,70 @@ impl Target {
 pub struct Targets(pub [Target; 4]);
 
 impl Targets {
-    /// Parses the CSV text; `file` names the source in errors.
+    /// Parses the CSV text (the `csv` crate: quoting as RFC 4180, a UTF-8 byte-order mark
+    /// as Excel writes it accepted); `file` names the source in errors, which name the row
+    /// and the column.
     pub fn parse(text: &str, file: &str) -> Result<Self, String> {
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .filter(|(_, l)| !l.trim().is_empty());
-        match lines.next() {
-            Some((_, h)) if h.trim() == HEADER => {}
-            Some((_, h)) => return Err(format!("{file} row 1: header {h:?}, expected {HEADER:?}")),
-            None => return Err(format!("{file}: empty")),
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let mut rdr = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .flexible(true)
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
+        let cols: Vec<&str> = HEADER.split(',').collect();
+        let header = rdr
+            .headers()
+            .map_err(|e| format!("{file} row 1: {e}"))?
+            .clone();
+        if header.is_empty() {
+            return Err(format!("{file}: empty"));
+        }
+        if header.iter().ne(cols.iter().copied()) {
+            let h: Vec<&str> = header.iter().collect();
+            return Err(format!(
+                "{file} row 1: header {:?}, expected {HEADER:?}",
+                h.join(",")
+            ));
         }
         let mut found: [Option<Target>; 4] = Default::default();
-        let cols = [
-            "case",
-            "dv0_mean",
-            "dv0_sd",
-            "dd_mean",
-            "dd_sd",
-            "provenance",
-        ];
-        for (n, line) in lines {
-            let row = n + 1;
-            let f: Vec<&str> = line.splitn(6, ',').map(str::trim).collect();
-            if f.len() != 6 {
+        for rec in rdr.records() {
+            let rec = rec.map_err(|e| format!("{file}: {e}"))?;
+            let row = rec.position().map_or(0, |p| p.line());
+            if rec.iter().all(str::is_empty) {
+                continue;
+            }
+            if rec.len() != cols.len() {
+                let at = if rec.len() > cols.len() {
+                    format!(
+                        "column {} ({:?}) is one too many",
+                        cols.len() + 1,
+                        rec.get(cols.len()).unwrap_or("")
+                    )
+                } else {
+                    format!("column {} ({}) is missing", rec.len() + 1, cols[rec.len()])
+                };
                 return Err(format!(
-                    "{file} row {row}: {} fields, expected 6 ({HEADER})",
-                    f.len()
+                    "{file} row {row}: {} fields, expected {} ({HEADER}): {at} (quote a field that holds a comma)",
+                    rec.len(),
+                    cols.len()
                 ));
             }
-            let k = CASES.iter().position(|c| *c == f[0]).ok_or_else(|| {
+            let f = |j: usize| rec.get(j).unwrap_or("");
+            let k = CASES.iter().position(|c| *c == f(0)).ok_or_else(|| {
                 format!(
                     "{file} row {row}, column case: {:?} is not one of {CASES:?}",
-                    f[0]
+                    f(0)
                 )
             })?;
             if found[k].is_some() {
                 return Err(format!(
                     "{file} row {row}, column case: {:?} appears twice",
-                    f[0]
+                    f(0)
                 ));
             }
             let mut v = [0.0; 4];
             for (j, x) in v.iter_mut().enumerate() {
-                let s = f[j + 1];
+                let s = f(j + 1);
                 *x = s
                     .parse::<f64>()
                     .ok()
@@ -101,14 +131,21 @@ impl Targets {
                             cols[j + 1]
                         )
                     })?;
-                if (j == 1 || j == 3) && *x <= 0.0 {
-                    return Err(format!(
-                        "{file} row {row}, column {}: {s} must be > 0",
-                        cols[j + 1]
-                    ));
+                let floor = match j {
+                    1 => Some((MIN_SD_EARLY_VELOCITY, "°/s")),
+                    3 => Some((MIN_SD_DYSMETRIA, "°")),
+                    _ => None,
+                };
+                if let Some((lo, unit)) = floor {
+                    if *x < lo {
+                        return Err(format!(
+                            "{file} row {row}, column {}: {s} must be at least {lo} {unit} (the resolution of a digitised figure; eq. 5 divides by it)",
+                            cols[j + 1]
+                        ));
+                    }
                 }
             }
-            if f[5].is_empty() {
+            if f(5).is_empty() {
                 return Err(format!(
                     "{file} row {row}, column provenance: empty; say where the numbers come from"
                 ));
@@ -118,7 +155,7 @@ impl Targets {
                 dv0_sd: v[1],
                 dd_mean: v[2],
                 dd_sd: v[3],
-                provenance: f[5].to_owned(),
+                provenance: f(5).to_owned(),
             });
         }
         let missing: Vec<&str> = CASES
@@ -137,9 +174,9 @@ impl Targets {
         }
     }
 
-    /// Reads a targets file.
+    /// Reads a targets file (at most 1 MiB).
     pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = crate::master::files::read_capped(path, 1 << 20)?;
         Self::parse(&text, &path.display().to_string())
     }
 }
@@ -150,7 +187,7 @@ mod tests {
 
     const GOOD: &str = "case,dv0_mean,dv0_sd,dd_mean,dd_sd,provenance\n\
         inertia_plus,-10,5,2,1,made up for a test\n\
-        inertia_minus,8,4,-1,1,made up, with a comma\n\
+        inertia_minus,8,4,-1,1,\"made up, with a comma\"\n\
         damping_plus,-12,6,-1.5,1,x\n\
         damping_minus,12,6,1.5,1,x\n";
 
@@ -169,7 +206,7 @@ mod tests {
             Targets::parse(&GOOD.replacen(from, to, 1), "t.csv").expect_err("must fail")
         };
         assert!(bad("inertia_plus,-10,5", "inertia_plus,-10,-5")
-            .contains("row 2, column dv0_sd: -5 must be > 0"));
+            .contains("row 2, column dv0_sd: -5 must be at least 0.1"));
         assert!(
             bad("damping_plus,-12", "damping_plus,abc").contains("row 4, column dv0_mean: \"abc\"")
         );
@@ -178,5 +215,18 @@ mod tests {
         assert!(bad("damping_minus,12,6,1.5,1,x\n", "").contains("no row for [\"damping_minus\"]"));
         assert!(bad("damping_minus", "damping_plus").contains("appears twice"));
         assert!(bad(",x\n", ",\n").contains("column provenance"));
+        assert!(bad("damping_plus,-12,6,-1.5,1,x", "damping_plus,-12,6,-1.5,1e-300,x")
+            .contains("row 4, column dd_sd: 1e-300 must be at least 0.01"));
+        // an unquoted comma, a 7th column, a trailing comma: refused with row and column
+        for extra in ["x,y", "x,"] {
+            let e = bad("damping_plus,-12,6,-1.5,1,x", &format!("damping_plus,-12,6,-1.5,1,{extra}"));
+            assert!(e.contains("row 4: 7 fields") && e.contains("column 7"), "{e}");
+        }
+    }
+
+    #[test]
+    fn a_byte_order_mark_as_excel_writes_it_is_accepted() {
+        let t = Targets::parse(&format!("\u{feff}{GOOD}"), "t.csv").expect("BOM");
+        assert_eq!(t, Targets::parse(GOOD, "t.csv").expect("plain"));
     }
 }
