@@ -136,10 +136,10 @@ fn description_matches_binary_and_defaults() {
             .map(|c| c.model_identifier.as_str()),
         Some(description::MODEL_IDENTIFIER)
     );
-    assert!(!d
+    assert!(d
         .co_simulation
         .as_ref()
-        .is_some_and(|c| c.can_get_and_set_fmu_state));
+        .is_some_and(|c| c.can_get_and_set_fmu_state && c.can_serialize_fmu_state));
     assert_eq!(fmu.version(), "2.0");
     assert_eq!(fmu.types_platform(), "default");
     for (name, r) in [
@@ -252,7 +252,7 @@ fn refusals_are_errors_with_a_log_line() {
     expect_error(i.set_real(&[vr::ARM_ANGLE], &[f64::NAN]), "not finite");
     expect_error(i.do_step(0.5, 0.001), "is not the instance's time");
     expect_error(i.do_step(0.0, 0.0), "must be > 0");
-    expect_error(i.get_state(), "not supported");
+    expect_error(i.do_step(0.0, f64::NAN), "must be > 0");
     assert_eq!(i.last_successful_time().expect("status"), 0.0);
     i.reset().expect("reset");
     expect_error(i.do_step(0.0, 0.001), "not allowed in state Instantiated");
@@ -277,6 +277,48 @@ fn refusals_are_errors_with_a_log_line() {
         })
         .expect_err("a foreign GUID must be refused");
     assert!(e.to_string().contains("does not match"), "{e}");
+}
+
+#[test]
+fn fmu_state_round_trips_and_bad_payloads_are_refused() {
+    let fmu = load_exo();
+    let mut i = exo_ready(&fmu, "state", [3.0, 0.4, 1.2, 0.01]);
+    i.set_real(&[vr::ARM_ANGLE, vr::MOTOR_TORQUE], &[0.9, 2.0])
+        .expect("inputs");
+    i.do_step(0.0, 0.001).expect("step");
+    let all = [
+        vr::TIME,
+        vr::ARM_ANGLE,
+        vr::MOTOR_TORQUE,
+        vr::INTERACTION_TORQUE,
+        vr::MOTOR_STATE,
+    ];
+    let read = |i: &mut Instance| all.map(|r| get(i, r));
+    let saved = i.get_state().expect("get state");
+    let before = read(&mut i);
+    i.do_step(0.001, 0.001).expect("step");
+    assert_ne!(read(&mut i), before);
+    i.set_state(&saved).expect("set state");
+    assert_eq!(read(&mut i), before, "restored");
+
+    // serialized, into another instance: the same values, and it steps on from there
+    let bytes = i.serialize_state(&saved).expect("serialize");
+    let mut j = exo_ready(&fmu, "other", [1.0, 1.0, 0.0, 0.0]);
+    let copy = j.deserialize_state(&bytes).expect("deserialize");
+    j.set_state(&copy).expect("set state");
+    assert_eq!(read(&mut j), before, "deserialized");
+    i.do_step(0.001, 0.001).expect("step");
+    j.do_step(0.001, 0.001).expect("step");
+    assert_eq!(read(&mut j), read(&mut i));
+
+    // a flipped byte, a truncated buffer and a foreign buffer are refused
+    let mut bad = bytes.clone();
+    bad[bytes.len() / 2] ^= 1;
+    expect_error(j.deserialize_state(&bad), "rejected");
+    expect_error(j.deserialize_state(&bytes[..bytes.len() - 1]), "rejected");
+    expect_error(j.deserialize_state(&[0; 64]), "rejected");
+    i.free_state(saved).expect("free");
+    j.free_state(copy).expect("free");
 }
 
 /// Runs the reference flexion open loop for `duration` with a −5 N m, 37.5 ms impulse at

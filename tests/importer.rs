@@ -1,6 +1,8 @@
 //! The importer on its own: archives that would unpack outside their directory are refused,
-//! broken FMUs give typed errors, and the C logger shim formats any message and never
-//! panics on odd statuses or NULL strings.
+//! so are modelIdentifiers that are not C identifiers (a `../` or absolute one would load a
+//! library from outside the FMU) and archives beyond the size limits (a zip bomb built
+//! here), broken FMUs give typed errors, and the C logger shim formats any message and
+//! never panics on odd statuses or NULL strings.
 
 mod common;
 use arm26::master::fmu::log::{arm26_master_logger, LogEnv};
@@ -143,4 +145,96 @@ fn the_logger_shim_formats_and_survives_odd_input() {
     );
     assert_eq!((got[2].status, got[2].text.as_str()), (-7, ""));
     assert_eq!(got[3].text, long, "long messages are not truncated");
+}
+
+/// An archive whose description is Arm26's with another modelIdentifier, plus `extra`.
+fn with_identifier(name: &str, id: &str, extra: impl FnOnce(&mut zip::ZipWriter<std::fs::File>)) -> PathBuf {
+    let path = tmp(name);
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&path).expect("create"));
+    let o = zip::write::SimpleFileOptions::default();
+    z.start_file("modelDescription.xml", o).expect("entry");
+    let xml = arm26::master::fmu::package::MODEL_DESCRIPTION
+        .replace("modelIdentifier=\"Arm26\"", &format!("modelIdentifier=\"{id}\""));
+    z.write_all(xml.as_bytes()).expect("write");
+    extra(&mut z);
+    z.finish().expect("finish");
+    path
+}
+
+#[test]
+fn a_model_identifier_that_is_not_a_c_identifier_is_refused() {
+    // a library outside the FMU that a path identifier would otherwise load
+    let outside = tmp("outside.so");
+    let fmu = common::load_fmu();
+    std::fs::copy(fmu.dir().join("binaries/linux64/Arm26.so"), &outside)
+        .expect("copy the library");
+    let stem = outside.with_extension("");
+    for id in [
+        "../../../outside".to_owned(),
+        stem.to_string_lossy().into_owned(),
+        "Arm 26".to_owned(),
+        "9lives".to_owned(),
+        String::new(),
+    ] {
+        let path = with_identifier("bad-id.fmu", &id, |_| {});
+        match Fmu::load(&path) {
+            Err(e @ ImportError::BadIdentifier(_)) => {
+                assert!(e.to_string().contains("not a C identifier"), "{e}")
+            }
+            other => panic!("{id:?}: expected BadIdentifier, got {other:?}"),
+        }
+    }
+    assert!(arm26::master::fmu::importer::is_c_identifier("Arm26"));
+    assert!(arm26::master::fmu::importer::is_c_identifier("_x9"));
+}
+
+#[test]
+fn zip_bombs_and_oversized_archives_are_refused_before_unpacking() {
+    use arm26::master::fmu::importer::Limits;
+    let o = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    // 64 MiB of zeros deflate to about 64 KB: over a 16 MiB limit
+    let bomb = with_identifier("bomb.fmu", "Arm26", |z| {
+        z.start_file("resources/zeros.bin", o).expect("entry");
+        let block = vec![0u8; 1 << 20];
+        for _ in 0..64 {
+            z.write_all(&block).expect("write");
+        }
+    });
+    assert!(std::fs::metadata(&bomb).expect("bomb").len() < 1 << 20);
+    let small = Limits {
+        max_unpacked_bytes: 16 << 20,
+        ..Limits::default()
+    };
+    match Fmu::load_with(&bomb, &small) {
+        Err(e @ ImportError::TooLarge(_)) => assert!(e.to_string().contains("bytes unpacked"), "{e}"),
+        other => panic!("expected TooLarge, got {other:?}"),
+    }
+    // too many entries
+    let many = with_identifier("many.fmu", "Arm26", |z| {
+        for k in 0..50 {
+            z.start_file(format!("resources/{k}.txt"), o).expect("entry");
+        }
+    });
+    let few = Limits {
+        max_entries: 20,
+        ..Limits::default()
+    };
+    match Fmu::load_with(&many, &few) {
+        Err(e @ ImportError::TooLarge(_)) => assert!(e.to_string().contains("entries"), "{e}"),
+        other => panic!("expected TooLarge, got {other:?}"),
+    }
+    // a description larger than allowed
+    let tiny = Limits {
+        max_description_bytes: 1000,
+        ..Limits::default()
+    };
+    match Fmu::load_with(&many, &tiny) {
+        Err(e @ ImportError::TooLarge(_)) => {
+            assert!(e.to_string().contains("modelDescription.xml"), "{e}")
+        }
+        other => panic!("expected TooLarge, got {other:?}"),
+    }
+    // the defaults load the real FMU
+    assert!(Fmu::load_with(common::fmu_path(), &Limits::default()).is_ok());
 }

@@ -11,8 +11,7 @@
 //!   `rust_side_payload` selected, which loads the FMU through the project's importer
 //!   (unzip, dlopen, the C logger shim), runs 200 steps of the reference flexion through two
 //!   instances (one of them reset and rerun), serializes and restores a state, and frees
-//!   the instances. The binary stays loaded to the end (see the payload: unloading it
-//!   leaks its static tables, a known bug with an ignored test in tests/soak_threads.rs).
+//!   the instances. The binary stays loaded to the end (see the payload).
 //!
 //! Valgrind must be installed (Debian/Ubuntu package `valgrind`); without it the tests fail
 //! and say so.

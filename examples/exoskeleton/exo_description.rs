@@ -1,47 +1,46 @@
-//! The interface of the `Exoskeleton` FMU, shared by the FMU binary (`exo_fmu.rs`) and the
-//! packaging code (`package.rs`) through `#[path]` modules, so the GUID compiled into the
-//! binary and the GUID in the packaged `modelDescription.xml` can never disagree.
+//! The interface of the `Exoskeleton` FMU: its one variable table, and the
+//! `modelDescription.xml` and GUID built from it with the `fmi2-export` crate's types.
 //!
-//! The GUID is an FNV-1a (128 bit) fingerprint of the description template, computed at
-//! compile time: it changes whenever the interface does.
+//! - inputs: `arm.angle` θ_arm [rad], `arm.velocity` θ̇_arm [rad/s], `motor_torque` u_m [N m]
+//! - outputs: `interaction_torque` τ [N m], `motor.torque` τ_m [N m]
+//! - parameters: `stiffness` k [N m/rad], `damping` b [N m s/rad], `reference_angle`
+//!   θ_ref [rad], `motor.time_constant` T_m [s]; independent: `time` [s]
 //!
-//! | index | name | vr | causality | unit | start |
-//! |---|---|---|---|---|---|
-//! | 1 | `time` | 0 | independent | s | |
-//! | 2 | `arm.angle` | 1 | input | rad | 0 |
-//! | 3 | `arm.velocity` | 2 | input | rad/s | 0 |
-//! | 4 | `motor_torque` | 3 | input | N.m | 0 |
-//! | 5 | `interaction_torque` | 4 | output | N.m | |
-//! | 6 | `motor.torque` | 5 | output | N.m | |
-//! | 7 | `stiffness` | 100 | parameter | N.m/rad | 20 |
-//! | 8 | `damping` | 101 | parameter | N.m.s/rad | 1 |
-//! | 9 | `reference_angle` | 102 | parameter | rad | π/2 (90°) |
-//! | 10 | `motor.time_constant` | 103 | parameter | s | 0.005 |
+//! Shared by the FMU binary (`exo_fmu.rs`: get/set, start values, FMU-state payload) and
+//! the packaging code (`package.rs`: the XML) through `#[path]` modules, so the GUID
+//! compiled into the binary and the GUID in the packaged `modelDescription.xml` can never
+//! disagree. The GUID is `fmi2_export::framing::guid_of` of the XML written with an empty
+//! GUID: it changes whenever the interface does.
+
+use fmi2_export::description::*;
+use fmi2_export::framing::guid_of;
+use fmi2_export::logger::CATEGORIES;
+use std::sync::OnceLock;
 
 /// The model identifier: the binary is `binaries/linux64/Exoskeleton.so`.
 pub const MODEL_IDENTIFIER: &str = "Exoskeleton";
 
-/// Value references (see the module table).
+/// Value references, each given to its variable in [`VARIABLES`].
 pub mod vr {
-    /// `time` (independent).
+    /// `time` [s].
     pub const TIME: u32 = 0;
-    /// `arm.angle` input θ_arm [rad].
+    /// `arm.angle` θ_arm [rad].
     pub const ARM_ANGLE: u32 = 1;
-    /// `arm.velocity` input θ̇_arm [rad/s].
+    /// `arm.velocity` θ̇_arm [rad/s].
     pub const ARM_VELOCITY: u32 = 2;
-    /// `motor_torque` input: the commanded motor torque u_m [N m].
+    /// `motor_torque`: the commanded motor torque u_m [N m].
     pub const MOTOR_TORQUE: u32 = 3;
-    /// `interaction_torque` output τ [N m].
+    /// `interaction_torque` τ [N m].
     pub const INTERACTION_TORQUE: u32 = 4;
-    /// `motor.torque` output: the delivered motor torque τ_m (lag state) [N m].
+    /// `motor.torque`: the delivered motor torque τ_m, the lag state [N m].
     pub const MOTOR_STATE: u32 = 5;
-    /// `stiffness` parameter k [N m/rad].
+    /// `stiffness` k [N m/rad].
     pub const STIFFNESS: u32 = 100;
-    /// `damping` parameter b [N m s/rad].
+    /// `damping` b [N m s/rad].
     pub const DAMPING: u32 = 101;
-    /// `reference_angle` parameter θ_ref [rad].
+    /// `reference_angle` θ_ref [rad].
     pub const REFERENCE_ANGLE: u32 = 102;
-    /// `motor.time_constant` parameter T_m [s] (0: no lag).
+    /// `motor.time_constant` T_m [s] (0: no lag).
     pub const MOTOR_TIME_CONSTANT: u32 = 103;
 }
 
@@ -54,116 +53,227 @@ pub const DEFAULT_REFERENCE_ANGLE: f64 = std::f64::consts::FRAC_PI_2;
 /// Start value of `motor.time_constant` [s].
 pub const DEFAULT_MOTOR_TIME_CONSTANT: f64 = 0.005;
 
-/// The log categories declared in the description, in this order.
-pub const LOG_CATEGORIES: [&str; 3] = ["logStatusWarning", "logStatusError", "logCalls"];
-
-/// The description with `@GUID@` in place of the GUID. Start values must match the
-/// `DEFAULT_*` constants (checked by a test in `tests/exoskeleton.rs`).
-const TEMPLATE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Exoskeleton" guid="@GUID@" description="1-DOF elbow exoskeleton: spring-damper to a fixed reference angle plus a first-order-lag motor torque; tau = k (theta_ref - theta_arm) + b (0 - dtheta_arm) + tau_m, flexion positive (as Arm26)" generationTool="arm26 examples/exoskeleton" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Exoskeleton" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false" />
-  <UnitDefinitions>
-    <Unit name="s">
-      <BaseUnit s="1" />
-    </Unit>
-    <Unit name="rad">
-      <BaseUnit rad="1" />
-    </Unit>
-    <Unit name="rad/s">
-      <BaseUnit s="-1" rad="1" />
-    </Unit>
-    <Unit name="N.m">
-      <BaseUnit kg="1" m="2" s="-2" />
-    </Unit>
-    <Unit name="N.m/rad">
-      <BaseUnit kg="1" m="2" s="-2" rad="-1" />
-    </Unit>
-    <Unit name="N.m.s/rad">
-      <BaseUnit kg="1" m="2" s="-1" rad="-1" />
-    </Unit>
-  </UnitDefinitions>
-  <LogCategories>
-    <Category name="logStatusWarning" description="warnings" />
-    <Category name="logStatusError" description="errors: refused values, unknown value references, calls in the wrong state" />
-    <Category name="logCalls" description="debug: state transitions" />
-  </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001" />
-  <ModelVariables>
-    <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
-      <Real unit="s" />
-    </ScalarVariable>
-    <ScalarVariable name="arm.angle" valueReference="1" description="arm elbow angle theta_arm, flexion positive" causality="input" variability="continuous">
-      <Real unit="rad" start="0" />
-    </ScalarVariable>
-    <ScalarVariable name="arm.velocity" valueReference="2" description="arm elbow angular velocity dtheta_arm, flexion positive" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0" />
-    </ScalarVariable>
-    <ScalarVariable name="motor_torque" valueReference="3" description="commanded motor torque u_m, flexion positive" causality="input" variability="continuous">
-      <Real unit="N.m" start="0" />
-    </ScalarVariable>
-    <ScalarVariable name="interaction_torque" valueReference="4" description="torque of the exoskeleton on the arm, flexion positive: k (theta_ref - theta_arm) - b dtheta_arm + tau_m" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" />
-    </ScalarVariable>
-    <ScalarVariable name="motor.torque" valueReference="5" description="delivered motor torque tau_m: T_m dtau_m/dt = u_m - tau_m (tau_m = u_m at initialization and when T_m = 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m" />
-    </ScalarVariable>
-    <ScalarVariable name="stiffness" valueReference="100" description="spring stiffness k between reference and arm" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" start="20" />
-    </ScalarVariable>
-    <ScalarVariable name="damping" valueReference="101" description="damping b between reference and arm" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" min="0" start="1" />
-    </ScalarVariable>
-    <ScalarVariable name="reference_angle" valueReference="102" description="fixed reference angle theta_ref of the exoskeleton, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="1.5707963267948966" />
-    </ScalarVariable>
-    <ScalarVariable name="motor.time_constant" valueReference="103" description="time constant T_m of the first-order motor lag (0: no lag)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.005" />
-    </ScalarVariable>
-  </ModelVariables>
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="5" dependencies="2 3 4" />
-      <Unknown index="6" dependencies="4" />
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="5" />
-      <Unknown index="6" />
-    </InitialUnknowns>
-  </ModelStructure>
-</fmiModelDescription>
-"#;
-
-/// FNV-1a, 128 bit, at compile time.
-const fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
-    const PRIME: u128 = 0x0000000001000000000000000000013B;
-    let mut h = OFFSET;
-    let mut i = 0;
-    while i < bytes.len() {
-        h ^= bytes[i] as u128;
-        h = h.wrapping_mul(PRIME);
-        i += 1;
-    }
-    h
+/// What a variable is to the master.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Causality {
+    /// The simulation time.
+    Independent,
+    /// Set by the master at any communication point.
+    Input,
+    /// Computed; the value references it depends on directly in step mode, and those its
+    /// value after fmi2ExitInitializationMode depends on.
+    Output(&'static [u32], &'static [u32]),
+    /// Fixed: set only before fmi2ExitInitializationMode.
+    Parameter,
 }
 
-/// The fingerprint of the template.
-const FINGERPRINT: u128 = fnv1a_128(TEMPLATE.as_bytes());
+/// One row of the variable table.
+#[derive(Debug)]
+pub struct Variable {
+    /// Name in the description.
+    pub name: &'static str,
+    /// Value reference.
+    pub vr: u32,
+    /// Causality (with an output's dependencies).
+    pub causality: Causality,
+    /// Unit, one of [`UNITS`].
+    pub unit: &'static str,
+    /// Start value (inputs and parameters).
+    pub start: Option<f64>,
+    /// The values a setter accepts, [min, max] (infinite: no bound in the description).
+    pub range: (f64, f64),
+    /// Description.
+    pub description: &'static str,
+}
 
-/// The GUID, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
-pub fn guid() -> String {
-    let h = format!("{FINGERPRINT:032x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &h[0..8],
-        &h[8..12],
-        &h[12..16],
-        &h[16..20],
-        &h[20..32]
-    )
+const ANY: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
+const NON_NEGATIVE: (f64, f64) = (0.0, f64::INFINITY);
+
+use vr::*;
+use Causality::{Independent, Input, Output, Parameter};
+
+/// The variables, in description order (index = position + 1); one row per line.
+///
+/// Dependencies of `interaction_torque` in step mode: τ_m is a state, so a new u_m reaches
+/// τ only at the next step, also for T_m = 0. The dependency on `motor_torque` is declared
+/// all the same: T_m is a parameter, and for T_m = 0 the motor is meant to pass u_m
+/// through; declaring one too many is safe for a master, one too few is not.
+/// `motor.torque` is the state itself: no direct dependency in step mode, u_m after
+/// initialization (τ_m = u_m).
+#[rustfmt::skip]
+pub static VARIABLES: [Variable; 10] = [
+    Variable { name: "time", vr: TIME, causality: Independent, unit: "s", start: None, range: ANY,
+        description: "simulation time" },
+    Variable { name: "arm.angle", vr: ARM_ANGLE, causality: Input, unit: "rad", start: Some(0.0), range: ANY,
+        description: "arm elbow angle theta_arm, flexion positive" },
+    Variable { name: "arm.velocity", vr: ARM_VELOCITY, causality: Input, unit: "rad/s", start: Some(0.0), range: ANY,
+        description: "arm elbow angular velocity dtheta_arm, flexion positive" },
+    Variable { name: "motor_torque", vr: MOTOR_TORQUE, causality: Input, unit: "N.m", start: Some(0.0), range: ANY,
+        description: "commanded motor torque u_m, flexion positive" },
+    Variable { name: "interaction_torque", vr: INTERACTION_TORQUE,
+        causality: Output(&[ARM_ANGLE, ARM_VELOCITY, MOTOR_TORQUE],
+                          &[ARM_ANGLE, ARM_VELOCITY, MOTOR_TORQUE, STIFFNESS, DAMPING, REFERENCE_ANGLE]),
+        unit: "N.m", start: None, range: ANY,
+        description: "torque of the exoskeleton on the arm, flexion positive: k (theta_ref - theta_arm) - b dtheta_arm + tau_m" },
+    Variable { name: "motor.torque", vr: MOTOR_STATE, causality: Output(&[], &[MOTOR_TORQUE]), unit: "N.m", start: None, range: ANY,
+        description: "delivered motor torque tau_m: T_m dtau_m/dt = u_m - tau_m (tau_m = u_m at initialization and when T_m = 0)" },
+    Variable { name: "stiffness", vr: STIFFNESS, causality: Parameter, unit: "N.m/rad", start: Some(DEFAULT_STIFFNESS), range: NON_NEGATIVE,
+        description: "spring stiffness k between reference and arm" },
+    Variable { name: "damping", vr: DAMPING, causality: Parameter, unit: "N.m.s/rad", start: Some(DEFAULT_DAMPING), range: NON_NEGATIVE,
+        description: "damping b between reference and arm" },
+    Variable { name: "reference_angle", vr: REFERENCE_ANGLE, causality: Parameter, unit: "rad", start: Some(DEFAULT_REFERENCE_ANGLE), range: ANY,
+        description: "fixed reference angle theta_ref of the exoskeleton, flexion positive" },
+    Variable { name: "motor.time_constant", vr: MOTOR_TIME_CONSTANT, causality: Parameter, unit: "s", start: Some(DEFAULT_MOTOR_TIME_CONSTANT), range: NON_NEGATIVE,
+        description: "time constant T_m of the first-order motor lag (0: no lag)" },
+];
+
+/// The units of the table: name and SI exponents of kg, m, s, rad.
+pub const UNITS: [(&str, [i32; 4]); 6] = [
+    ("s", [0, 0, 1, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("rad/s", [0, 0, -1, 1]),
+    ("N.m", [1, 2, -2, 0]),
+    ("N.m/rad", [1, 2, -2, -1]),
+    ("N.m.s/rad", [1, 2, -1, -1]),
+];
+
+/// Descriptions of the log categories ([`CATEGORIES`], in that order).
+const CATEGORY_DESCRIPTIONS: [&str; 4] = [
+    "warnings",
+    "errors: refused values, unknown value references, calls in the wrong state",
+    "fatal: a caught panic; the instance is unusable",
+    "debug: instantiation and state transitions",
+];
+
+fn scalar(v: &Variable) -> ScalarVariable {
+    let (causality, variability, initial) = match v.causality {
+        Independent => ("independent", "continuous", None),
+        Input => ("input", "continuous", None),
+        Output(..) => ("output", "continuous", Some("calculated")),
+        Parameter => ("parameter", "fixed", Some("exact")),
+    };
+    let bound = |b: f64| b.is_finite().then_some(b);
+    ScalarVariable {
+        name: v.name.into(),
+        value_reference: v.vr,
+        description: v.description.into(),
+        causality: causality.into(),
+        variability: variability.into(),
+        initial: initial.map(str::to_owned),
+        real: Some(RealType {
+            unit: Some(v.unit.into()),
+            min: bound(v.range.0),
+            max: bound(v.range.1),
+            start: v.start,
+        }),
+        boolean: None,
+    }
+}
+
+/// The outputs with the 1-based indices they depend on directly in step mode (`initial`
+/// false) or after initialization (`initial` true).
+fn unknowns(initial: bool) -> Unknowns {
+    let index = |r: &u32| VARIABLES.iter().position(|v| v.vr == *r);
+    let mut unknowns = Vec::new();
+    for (k, v) in VARIABLES.iter().enumerate() {
+        if let Output(step, init) = v.causality {
+            let deps = if initial { init } else { step };
+            let deps: Vec<String> = deps
+                .iter()
+                .filter_map(index)
+                .map(|i| (i + 1).to_string())
+                .collect();
+            let dependencies = Some(deps.join(" "));
+            unknowns.push(Unknown {
+                index: k + 1,
+                dependencies,
+            });
+        }
+    }
+    Unknowns { unknowns }
+}
+
+/// The description with a given GUID.
+pub fn describe(guid: &str) -> ModelDescription {
+    let exponent = |e: i32| (e != 0).then_some(e);
+    ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: MODEL_IDENTIFIER.into(),
+        guid: guid.into(),
+        description: "1-DOF elbow exoskeleton: spring-damper to a fixed reference angle plus a first-order-lag motor torque; tau = k (theta_ref - theta_arm) + b (0 - dtheta_arm) + tau_m, flexion positive (as Arm26)".into(),
+        generation_tool: "arm26 examples/exoskeleton".into(),
+        variable_naming_convention: "structured".into(),
+        number_of_event_indicators: 0,
+        co_simulation: CoSimulation {
+            model_identifier: MODEL_IDENTIFIER.into(),
+            can_handle_variable_communication_step_size: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            can_not_use_memory_management_functions: true,
+            can_be_instantiated_only_once_per_process: false,
+            provides_directional_derivative: false,
+        },
+        unit_definitions: UnitDefinitions {
+            units: UNITS
+                .iter()
+                .map(|(name, [kg, m, s, rad])| Unit {
+                    name: (*name).into(),
+                    base_unit: BaseUnit {
+                        kg: exponent(*kg),
+                        m: exponent(*m),
+                        s: exponent(*s),
+                        mol: None,
+                        rad: exponent(*rad),
+                        factor: None,
+                    },
+                })
+                .collect(),
+        },
+        log_categories: LogCategories {
+            categories: CATEGORIES
+                .iter()
+                .zip(CATEGORY_DESCRIPTIONS)
+                .map(|(n, d)| LogCategory {
+                    name: (*n).into(),
+                    description: d.into(),
+                })
+                .collect(),
+        },
+        // the step is solved exactly: the tolerance is never used
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            tolerance: 1e-6,
+            step_size: 0.001,
+        },
+        model_variables: ModelVariables {
+            variables: VARIABLES.iter().map(scalar).collect(),
+        },
+        model_structure: ModelStructure {
+            outputs: unknowns(false),
+            initial_unknowns: unknowns(true),
+        },
+    }
+}
+
+/// Characters of a GUID, `{8-4-4-4-12}` hex digits.
+const GUID_LEN: usize = 38;
+
+/// The GUID of this build's interface, computed once. It is cached as bytes, not as a
+/// `String`: a heap block owned by a static would leak at every dlclose of the FMU binary.
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<[u8; GUID_LEN]> = OnceLock::new();
+    // guid_of always gives GUID_LEN ASCII characters
+    let g = GUID.get_or_init(|| {
+        guid_of(&to_xml(&describe("")))
+            .as_bytes()
+            .try_into()
+            .unwrap_or([b'0'; GUID_LEN])
+    });
+    std::str::from_utf8(g).unwrap_or_default()
 }
 
 /// The complete `modelDescription.xml`.
 pub fn model_description_xml() -> String {
-    TEMPLATE.replace("@GUID@", &guid())
+    to_xml(&describe(guid())) + "\n"
 }

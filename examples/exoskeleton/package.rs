@@ -1,9 +1,11 @@
 //! Packages `Exoskeleton.fmu` (used through `#[path]` by `couple.rs` and
-//! `tests/exoskeleton.rs`): `modelDescription.xml` from [`description`] and the cdylib of
-//! the `exo_fmu` example as `binaries/linux64/Exoskeleton.so`.
+//! `tests/exoskeleton.rs`).
 //!
-//! Build the binary first: `cargo build --release --example exo_fmu`; it lands in
-//! `<target-dir>/release/examples/libexo_fmu.so`.
+//! - input: the cdylib of the `exo_fmu` example (`cargo build --release --example
+//!   exo_fmu` puts it in `<target-dir>/release/examples/libexo_fmu.so`);
+//! - output: the `.fmu` archive with `modelDescription.xml` from [`description`] and that
+//!   library as `binaries/linux64/Exoskeleton.so`, written by
+//!   `arm26::master::fmu::package::write_archive`.
 
 #[path = "exo_description.rs"]
 #[allow(dead_code)]
@@ -32,12 +34,12 @@ pub fn package(so: &Path, out: &Path) -> Result<String, String> {
     })?;
     let xml = description::model_description_xml();
     let so_entry = format!("binaries/linux64/{}.so", description::MODEL_IDENTIFIER);
-    arm26::fmi2::package::write_archive(
+    arm26::master::fmu::package::write_archive(
         out,
         &[
             ("modelDescription.xml", xml.as_bytes()),
             (&so_entry, &binary),
         ],
     )?;
-    Ok(description::guid())
+    Ok(description::guid().to_owned())
 }

@@ -24,6 +24,11 @@ pub enum ImportError {
     Zip(PathBuf, String),
     /// An archive entry would land outside the unpack directory (absolute, `..`, link).
     UnsafeEntry(String),
+    /// The archive is beyond a [`Limits`] bound (entries, unpacked size, description size).
+    TooLarge(String),
+    /// `modelIdentifier` is not a C identifier (FMI 2.0 §2.2.1), so it could name a file
+    /// outside the FMU.
+    BadIdentifier(String),
     /// `modelDescription.xml` is missing or unreadable.
     Description(String),
     /// The FMU is not an FMI 2.0 Co-Simulation FMU.
@@ -59,6 +64,11 @@ impl fmt::Display for ImportError {
                 "archive entry {n:?} would be unpacked outside the FMU directory; refused"
             ),
             Self::Description(e) => write!(f, "modelDescription.xml: {e}"),
+            Self::TooLarge(e) => write!(f, "refused before unpacking: {e}"),
+            Self::BadIdentifier(id) => write!(
+                f,
+                "modelIdentifier {id:?} is not a C identifier (FMI 2.0: letters, digits, _; not starting with a digit); refused"
+            ),
             Self::NotCoSimulation(e) => write!(f, "not an FMI 2.0 Co-Simulation FMU: {e}"),
             Self::Library(p, e) => write!(f, "cannot load {}: {e}", p.display()),
             Self::MissingSymbol(s) => write!(f, "the FMU binary does not export {s}"),
@@ -113,6 +123,24 @@ pub struct Fmu {
     /// The parsed description.
     pub description: Description,
     dir: tempfile::TempDir,
+    // unregisters the directory from the signal clean-up when the Fmu goes
+    _guard: TemporaryGuard,
+}
+
+/// Registers a temporary directory for removal on signals while it lives.
+struct TemporaryGuard(PathBuf);
+
+impl TemporaryGuard {
+    fn new(p: &Path) -> Self {
+        crate::master::files::register_temporary(p);
+        Self(p.to_path_buf())
+    }
+}
+
+impl Drop for TemporaryGuard {
+    fn drop(&mut self) {
+        crate::master::files::unregister_temporary(&self.0);
+    }
 }
 
 impl fmt::Debug for Fmu {
@@ -124,11 +152,72 @@ impl fmt::Debug for Fmu {
     }
 }
 
-/// Unpacks `archive` into `dir`, refusing entries outside it and links.
-fn unpack(archive: &Path, dir: &Path) -> Result<(), ImportError> {
+/// Bounds on an FMU archive, checked before anything is extracted (and while extracting,
+/// against entries whose header understates their size). The defaults are far above any
+/// real FMU (Arm26.fmu is under 2 MB with 3 entries) and far below what fills a disk.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Limits {
+    /// Most archive entries (default 10 000).
+    pub max_entries: usize,
+    /// Most bytes unpacked in all (default 1 GiB).
+    pub max_unpacked_bytes: u64,
+    /// Largest `modelDescription.xml` (default 64 MiB).
+    pub max_description_bytes: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            max_entries: 10_000,
+            max_unpacked_bytes: 1 << 30,
+            max_description_bytes: 64 << 20,
+        }
+    }
+}
+
+/// Whether `id` is a C identifier (the FMI 2.0 rule for `modelIdentifier`).
+pub fn is_c_identifier(id: &str) -> bool {
+    let mut chars = id.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Unpacks `archive` into `dir`, refusing entries outside it, links, and archives beyond
+/// `limits` (checked on the declared sizes before extracting, and on the real ones while
+/// extracting).
+fn unpack(archive: &Path, dir: &Path, limits: &Limits) -> Result<(), ImportError> {
     let file = std::fs::File::open(archive).map_err(|e| ImportError::Io(archive.into(), e))?;
     let mut zip =
         zip::ZipArchive::new(file).map_err(|e| ImportError::Zip(archive.into(), e.to_string()))?;
+    if zip.len() > limits.max_entries {
+        return Err(ImportError::TooLarge(format!(
+            "{} entries, more than {}",
+            zip.len(),
+            limits.max_entries
+        )));
+    }
+    let mut declared: u64 = 0;
+    for i in 0..zip.len() {
+        let entry = zip
+            .by_index_raw(i)
+            .map_err(|e| ImportError::Zip(archive.into(), e.to_string()))?;
+        declared = declared.saturating_add(entry.size());
+        if entry.name() == "modelDescription.xml" && entry.size() > limits.max_description_bytes
+        {
+            return Err(ImportError::TooLarge(format!(
+                "modelDescription.xml of {} bytes, more than {}",
+                entry.size(),
+                limits.max_description_bytes
+            )));
+        }
+    }
+    if declared > limits.max_unpacked_bytes {
+        return Err(ImportError::TooLarge(format!(
+            "{declared} bytes unpacked, more than {}",
+            limits.max_unpacked_bytes
+        )));
+    }
+    let mut written: u64 = 0;
     for i in 0..zip.len() {
         let mut entry = zip
             .by_index(i)
@@ -155,7 +244,20 @@ fn unpack(archive: &Path, dir: &Path) -> Result<(), ImportError> {
         }
         let mut out =
             std::fs::File::create(&target).map_err(|e| ImportError::Io(target.clone(), e))?;
-        std::io::copy(&mut entry, &mut out).map_err(|e| ImportError::Io(target.clone(), e))?;
+        // never more than the entry declared, nor than the total allows
+        let room = entry
+            .size()
+            .min(limits.max_unpacked_bytes.saturating_sub(written));
+        let n = std::io::copy(&mut std::io::Read::take(&mut entry, room + 1), &mut out)
+            .map_err(|e| ImportError::Io(target.clone(), e))?;
+        if n > room {
+            return Err(ImportError::TooLarge(format!(
+                "entry {name:?} unpacks to more than its declared {} bytes or the {} allowed in all",
+                entry.size(),
+                limits.max_unpacked_bytes
+            )));
+        }
+        written += n;
     }
     Ok(())
 }
@@ -165,15 +267,26 @@ impl Fmu {
     /// binary is never confused with one already loaded), reads the description, loads
     /// `binaries/linux64/<modelIdentifier>.so` and resolves every FMI 2.0 CS function.
     pub fn load(path: impl AsRef<Path>) -> Result<Arc<Self>, ImportError> {
+        Self::load_with(path, &Limits::default())
+    }
+
+    /// [`Fmu::load`] with other [`Limits`]. The temporary directory is removed on any
+    /// error, when the `Fmu` is dropped, and on SIGINT/SIGTERM/SIGHUP (when the program
+    /// installed [`crate::master::files::on_signals_clean_up`]).
+    pub fn load_with(path: impl AsRef<Path>, limits: &Limits) -> Result<Arc<Self>, ImportError> {
         let path = path.as_ref();
         let dir = tempfile::Builder::new()
             .prefix("arm26-fmu-")
             .tempdir()
             .map_err(|e| ImportError::Io(std::env::temp_dir(), e))?;
-        unpack(path, dir.path())?;
+        let guard = TemporaryGuard::new(dir.path());
+        unpack(path, dir.path(), limits)?;
         let md_path = dir.path().join("modelDescription.xml");
-        let xml =
-            std::fs::read_to_string(&md_path).map_err(|e| ImportError::Io(md_path.clone(), e))?;
+        let xml = std::fs::read(&md_path)
+            .map_err(|e| ImportError::Io(md_path.clone(), e))
+            .and_then(|b| {
+                String::from_utf8(b).map_err(|e| ImportError::Description(e.to_string()))
+            })?;
         let description =
             description::parse(&xml).map_err(|e| ImportError::Description(e.to_string()))?;
         if description.fmi_version != "2.0" {
@@ -187,11 +300,26 @@ impl Fmu {
                 "no <CoSimulation> element".into(),
             ));
         };
+        if !is_c_identifier(&cs.model_identifier) {
+            return Err(ImportError::BadIdentifier(cs.model_identifier.clone()));
+        }
         let so = dir
             .path()
             .join("binaries")
             .join("linux64")
             .join(format!("{}.so", cs.model_identifier));
+        // the binary lies inside the unpacked FMU (no entry is a link, and the identifier
+        // has no separator; checked again on the real path)
+        let inside = std::fs::canonicalize(&so)
+            .ok()
+            .zip(std::fs::canonicalize(dir.path()).ok())
+            .is_some_and(|(b, d)| b.starts_with(d));
+        if !inside {
+            return Err(ImportError::Library(
+                so.clone(),
+                "not found inside the unpacked FMU".into(),
+            ));
+        }
         // SAFETY: loading a shared object runs its initialisers; an FMU binary is trusted
         // code by the nature of co-simulation
         let lib = unsafe { libloading::Library::new(&so) }
@@ -212,6 +340,7 @@ impl Fmu {
             _lib: lib,
             description,
             dir,
+            _guard: guard,
         }))
     }
 
