@@ -157,6 +157,13 @@ fn assert_clean(what: &str, st: &Stats) {
             .map(ToString::to_string)
             .collect::<String>()
     );
+    // a layout the grey-box mutations no longer understand would silently weaken them
+    let off: Vec<&String> = st
+        .notes
+        .iter()
+        .filter(|n| n.contains("grey-box mutations off"))
+        .collect();
+    assert!(off.is_empty(), "{what}: {off:?}");
 }
 
 /// The run of `cargo test` (a fixed seed, 60 000 calls, at most 15 s of calls), or a long
@@ -398,7 +405,7 @@ fn regenerate_corpus() {
     let payload = valid[20..valid.len() - 8].to_vec();
     let n_settings = t.model.n_settings();
     let flag_at = 18 + 8 * n_settings;
-    assert_eq!(payload[flag_at], 1, "layout as in src/fmi2/snapshot.rs");
+    assert_eq!(payload[flag_at], 1, "layout as in crates/arm26-fmu/src/snapshot.rs and crates/fmi2-export/src/framing.rs");
     let with = |f: &dyn Fn(&mut Vec<u8>)| {
         let mut p = payload.clone();
         f(&mut p);

@@ -18,7 +18,7 @@
 //! huge values, zero/negative/NaN/huge step sizes, communication points off the FMU's
 //! time, steps past the stop time, and serialized FMU states that are valid, truncated,
 //! extended, bit-flipped, or mutated and re-checksummed (grey-box, after the layout
-//! documented in `src/fmi2/snapshot.rs`). No dangling pointers: the standard does not ask
+//! documented in `crates/arm26-fmu/src/snapshot.rs` (the frame: `crates/fmi2-export/src/framing.rs`)). No dangling pointers: the standard does not ask
 //! an FMU to survive them.
 
 use super::api::{Api, CallbackChoice, Host, ALLOCATE_CALLS, FREE_CALLS, STEP_FINISHED_CALLS};
@@ -355,7 +355,7 @@ struct Blob {
     what: &'static str,
 }
 
-/// Where things are in a serialized state, as `src/fmi2/snapshot.rs` documents it:
+/// Where things are in a serialized state, as `crates/arm26-fmu/src/snapshot.rs` (the frame: `crates/fmi2-export/src/framing.rs`) documents it:
 /// magic (8), version (u32), payload length (u64), payload, FNV-1a 64 of the payload; the
 /// payload starts with the FMI state (u8), start time, has-stop (u8), stop time, then one
 /// f64 per parameter and input, then a has-simulation flag and the simulation.
@@ -499,7 +499,7 @@ pub struct Fuzzer<'a> {
 
 /// Marker for calls without a status (void, string and pointer results).
 /// The documented bounds of every successful step (README "Extreme inputs",
-/// `src/fmi2/instance.rs`), written out here so the oracle does not read the crate's.
+/// `crates/arm26-fmu/src/instance.rs`), written out here so the oracle does not read the crate's.
 const MAX_JOINT_SPEED: f64 = 1e3;
 const MAX_JOINT_ANGLE: f64 = 1e6;
 
@@ -1291,7 +1291,7 @@ impl<'a> Fuzzer<'a> {
         let valid = start.is_finite()
             && (stop_def == 0 || (stop.is_finite() && stop >= start))
             && (tol_def == 0 || (tol.is_finite() && tol > 0.0 && tol < 1.0));
-        // the contract (src/fmi2/instance.rs): the tolerance becomes the `tolerance`
+        // the contract (crates/arm26-fmu/src/instance.rs): the tolerance becomes the `tolerance`
         // parameter, clamped into its declared range with fmi2Warning and a log line
         // naming both values
         let m: &Model = self.m;
@@ -1583,7 +1583,7 @@ impl<'a> Fuzzer<'a> {
         out
     }
 
-    /// The bounds every successful fmi2DoStep keeps (`src/fmi2/instance.rs`:
+    /// The bounds every successful fmi2DoStep keeps (`crates/arm26-fmu/src/instance.rs`:
     /// MAX_JOINT_SPEED, MAX_JOINT_ANGLE): what is beyond them in instance `k`, if anything.
     fn beyond_bounds(&self, k: usize) -> Option<String> {
         let p = self.peek(k);
@@ -1734,7 +1734,7 @@ impl<'a> Fuzzer<'a> {
         let above = var.max.is_some_and(|hi| v > hi);
         match var.causality {
             // joint inputs outside their declared range are refused (checklist §7.10,
-            // src/fmi2/variables.rs INPUT_RANGES); only stimulations are clamped
+            // crates/arm26-fmu/src/variables.rs INPUT_RANGES); only stimulations are clamped
             Causality::Input if (below || above) && !var.name.ends_with(".u") => SetClass::Refuse,
             Causality::Input if below || above => SetClass::ClampOrRefuse(v.clamp(
                 var.min.unwrap_or(f64::NEG_INFINITY),
@@ -2356,7 +2356,7 @@ impl<'a> Fuzzer<'a> {
         }
         let n = self.m.n_settings();
         let Some(p) = Layout::payload(b, n) else {
-            self.note("a serialized state does not follow the layout documented in src/fmi2/snapshot.rs: grey-box mutations off".into());
+            self.note("a serialized state does not follow the layout documented in crates/arm26-fmu/src/snapshot.rs: grey-box mutations off".into());
             self.layout_broken = true;
             self.layout = None;
             return;

@@ -1,8 +1,8 @@
 //! The harness's own model of the FMI 2.0 Co-Simulation calling sequence, written from the
 //! standard (FMI 2.0.4 §4.2.4 "State Machine of Calling Sequence from Master to Slave",
 //! §2.1.3 "Status Returned by Functions") and the project checklist
-//! (`shared/spec/fmi2-checklist.md` §3, which reproduces the Reference-FMUs' masks). It
-//! does not call the crate's table (`src/fmi2/state_machine.rs`).
+//! (`docs/fmi2-checklist.md` §3, which reproduces the Reference-FMUs' masks). It
+//! does not call the crate's table (`crates/fmi2-export/src/state_machine.rs`).
 
 /// The 34 functions, in header order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -239,9 +239,9 @@ pub fn status_name(s: i32) -> String {
 pub enum Basis {
     /// The FMI 2.0 standard itself.
     Standard,
-    /// The project checklist (`shared/spec/fmi2-checklist.md`).
+    /// The project checklist (`docs/fmi2-checklist.md`).
     Checklist,
-    /// The crate's documented behaviour (README, doc comments of `src/fmi2/`), checked
+    /// The crate's documented behaviour (README, doc comments of `crates/fmi2-export/src` and `crates/arm26-fmu/src`), checked
     /// where the standard leaves the FMU free (e.g. after fmi2Error).
     Contract,
     /// A harness invariant: finite outputs, memory, no panic reaching the boundary.
@@ -252,7 +252,7 @@ pub enum Basis {
 /// project's requirements, found by this harness and reported rather than "fixed" in the
 /// oracle. By default they are counted and listed; with `ARM26_FUZZ_STRICT=1` each
 /// occurrence of a non-deliberate one is a failure like any other violation. A
-/// *deliberate* deviation is a documented choice (see its doc and `src/fmi2/exports.rs`):
+/// *deliberate* deviation is a documented choice (see its doc and `crates/fmi2-export/src/entry.rs`):
 /// counted and listed, also in strict mode, never a failure.
 ///
 /// Fixed findings, now hard violations of the oracle (so a regression fails every run):

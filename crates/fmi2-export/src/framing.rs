@@ -1,15 +1,18 @@
 //! The frame around a serialized FMU state, and the checksum used for it.
 //!
-//! Layout (little endian): the model's 8-byte magic, its format version (u32), the payload
-//! length (u64), the FMI state code (u8), the payload, and the FNV-1a 64 checksum of the
-//! state code and payload (u64). [`unframe`] refuses a wrong magic, version, length or
-//! checksum before the model sees a byte.
+//! Layout (little endian): the model's 8-byte magic, its format version (u32), the body
+//! length (u64), the body, and the FNV-1a 64 checksum of the body (u64). The body is the
+//! FMI state code (u8) followed by the model's payload. [`unframe`] refuses a wrong magic,
+//! version, length or checksum before the model sees a byte.
 
 use crate::state_machine::State;
 
 /// Bytes of the frame around the payload: magic 8, version 4, length 8, state 1,
 /// checksum 8.
 pub const OVERHEAD: usize = 29;
+
+/// Bytes before the body: magic 8, version 4, length 8.
+const HEAD: usize = 20;
 
 /// FNV-1a, 64 bit, from `basis` (the standard offset basis is `0xcbf2_9ce4_8422_2325`).
 pub fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
@@ -63,7 +66,7 @@ pub fn frame(magic: &[u8; 8], version: u32, state: State, payload: &[u8]) -> Vec
     let mut out = Vec::with_capacity(payload.len() + OVERHEAD);
     out.extend_from_slice(magic);
     out.extend_from_slice(&version.to_le_bytes());
-    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64 + 1).to_le_bytes());
     let body_at = out.len();
     out.push(state_code(state));
     out.extend_from_slice(payload);
@@ -92,13 +95,13 @@ pub fn unframe<'a>(
         return Err(format!("format version {found}, expected {version}"));
     }
     let len = word(12, 8);
-    if len != (bytes.len() - OVERHEAD) as u64 {
+    if len != (bytes.len() - HEAD - 8) as u64 {
         return Err(format!(
             "payload length {len} does not match the buffer ({} bytes)",
             bytes.len()
         ));
     }
-    let body = &bytes[20..bytes.len() - 8];
+    let body = &bytes[HEAD..bytes.len() - 8];
     if word(bytes.len() - 8, 8) != fnv1a(body, FNV_BASIS) {
         return Err("checksum mismatch (corrupt buffer)".into());
     }
