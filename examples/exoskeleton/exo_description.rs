@@ -13,9 +13,6 @@
 //! GUID: it changes whenever the interface does.
 
 use fmi2_export::description::*;
-use fmi2_export::framing::guid_of;
-use fmi2_export::logger::CATEGORIES;
-use std::sync::OnceLock;
 
 /// The model identifier: the binary is `binaries/linux64/Exoskeleton.so`.
 pub const MODEL_IDENTIFIER: &str = "Exoskeleton";
@@ -128,16 +125,15 @@ pub static VARIABLES: [Variable; 10] = [
 ];
 
 /// The units of the table: name and SI exponents of kg, m, s, rad.
-pub const UNITS: [(&str, [i32; 4]); 6] = [
-    ("s", [0, 0, 1, 0]),
-    ("rad", [0, 0, 0, 1]),
-    ("rad/s", [0, 0, -1, 1]),
-    ("N.m", [1, 2, -2, 0]),
-    ("N.m/rad", [1, 2, -2, -1]),
-    ("N.m.s/rad", [1, 2, -1, -1]),
+pub const UNITS: [(&str, [i32; 5], f64); 6] = [
+    ("s", [0, 0, 1, 0, 0], 1.0),
+    ("rad", [0, 0, 0, 0, 1], 1.0),
+    ("rad/s", [0, 0, -1, 0, 1], 1.0),
+    ("N.m", [1, 2, -2, 0, 0], 1.0),
+    ("N.m/rad", [1, 2, -2, 0, -1], 1.0),
+    ("N.m.s/rad", [1, 2, -1, 0, -1], 1.0),
 ];
 
-/// Descriptions of the log categories ([`CATEGORIES`], in that order).
 const CATEGORY_DESCRIPTIONS: [&str; 4] = [
     "warnings",
     "errors: refused values, unknown value references, calls in the wrong state",
@@ -145,57 +141,44 @@ const CATEGORY_DESCRIPTIONS: [&str; 4] = [
     "debug: instantiation and state transitions",
 ];
 
+/// The `<ScalarVariable>` of a table row.
 fn scalar(v: &Variable) -> ScalarVariable {
-    let (causality, variability, initial) = match v.causality {
-        Independent => ("independent", "continuous", None),
-        Input => ("input", "continuous", None),
-        Output(..) => ("output", "continuous", Some("calculated")),
-        Parameter => ("parameter", "fixed", Some("exact")),
+    let causality = match v.causality {
+        Independent => "independent",
+        Input => "input",
+        Output(..) => "output",
+        Parameter => "parameter",
     };
-    let bound = |b: f64| b.is_finite().then_some(b);
-    ScalarVariable {
-        name: v.name.into(),
-        value_reference: v.vr,
-        description: v.description.into(),
-        causality: causality.into(),
-        variability: variability.into(),
-        initial: initial.map(str::to_owned),
-        real: Some(RealType {
-            unit: Some(v.unit.into()),
-            min: bound(v.range.0),
-            max: bound(v.range.1),
-            start: v.start,
-        }),
-        boolean: None,
-    }
+    ScalarVariable::real(
+        v.name,
+        v.vr,
+        v.description,
+        causality,
+        Some(v.unit),
+        v.range,
+        v.start,
+    )
 }
 
-/// The outputs with the 1-based indices they depend on directly in step mode (`initial`
-/// false) or after initialization (`initial` true).
+/// The outputs with their direct dependencies within a step, or at initialization.
 fn unknowns(initial: bool) -> Unknowns {
-    let index = |r: &u32| VARIABLES.iter().position(|v| v.vr == *r);
-    let mut unknowns = Vec::new();
-    for (k, v) in VARIABLES.iter().enumerate() {
-        if let Output(step, init) = v.causality {
-            let deps = if initial { init } else { step };
-            let deps: Vec<String> = deps
-                .iter()
-                .filter_map(index)
-                .map(|i| (i + 1).to_string())
-                .collect();
-            let dependencies = Some(deps.join(" "));
-            unknowns.push(Unknown {
-                index: k + 1,
-                dependencies,
-            });
+    let index = |r: &u32| VARIABLES.iter().position(|v| v.vr == *r).map(|i| i + 1);
+    Unknowns::of(VARIABLES.iter().enumerate().filter_map(|(k, v)| {
+        match v.causality {
+            Output(step, init) => Some((
+                k + 1,
+                (if initial { init } else { step })
+                    .iter()
+                    .filter_map(index)
+                    .collect(),
+            )),
+            _ => None,
         }
-    }
-    Unknowns { unknowns }
+    }))
 }
 
 /// The description with a given GUID.
 pub fn describe(guid: &str) -> ModelDescription {
-    let exponent = |e: i32| (e != 0).then_some(e);
     ModelDescription {
         fmi_version: "2.0".into(),
         model_name: MODEL_IDENTIFIER.into(),
@@ -204,42 +187,9 @@ pub fn describe(guid: &str) -> ModelDescription {
         generation_tool: "arm26 examples/exoskeleton".into(),
         variable_naming_convention: "structured".into(),
         number_of_event_indicators: 0,
-        co_simulation: CoSimulation {
-            model_identifier: MODEL_IDENTIFIER.into(),
-            can_handle_variable_communication_step_size: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-            can_not_use_memory_management_functions: true,
-            can_be_instantiated_only_once_per_process: false,
-            provides_directional_derivative: false,
-        },
-        unit_definitions: UnitDefinitions {
-            units: UNITS
-                .iter()
-                .map(|(name, [kg, m, s, rad])| Unit {
-                    name: (*name).into(),
-                    base_unit: BaseUnit {
-                        kg: exponent(*kg),
-                        m: exponent(*m),
-                        s: exponent(*s),
-                        mol: None,
-                        rad: exponent(*rad),
-                        factor: None,
-                    },
-                })
-                .collect(),
-        },
-        log_categories: LogCategories {
-            categories: CATEGORIES
-                .iter()
-                .zip(CATEGORY_DESCRIPTIONS)
-                .map(|(n, d)| LogCategory {
-                    name: (*n).into(),
-                    description: d.into(),
-                })
-                .collect(),
-        },
-        // the step is solved exactly: the tolerance is never used
+        co_simulation: CoSimulation::of(MODEL_IDENTIFIER),
+        unit_definitions: UnitDefinitions::of(&UNITS),
+        log_categories: LogCategories::of(CATEGORY_DESCRIPTIONS),
         default_experiment: DefaultExperiment {
             start_time: 0.0,
             stop_time: 1.0,
@@ -256,21 +206,10 @@ pub fn describe(guid: &str) -> ModelDescription {
     }
 }
 
-/// Characters of a GUID, `{8-4-4-4-12}` hex digits.
-const GUID_LEN: usize = 38;
-
-/// The GUID of this build's interface, computed once. It is cached as bytes, not as a
-/// `String`: a heap block owned by a static would leak at every dlclose of the FMU binary.
+/// The GUID of this interface (cached: see [`GuidCell`]).
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<[u8; GUID_LEN]> = OnceLock::new();
-    // guid_of always gives GUID_LEN ASCII characters
-    let g = GUID.get_or_init(|| {
-        guid_of(&to_xml(&describe("")))
-            .as_bytes()
-            .try_into()
-            .unwrap_or([b'0'; GUID_LEN])
-    });
-    std::str::from_utf8(g).unwrap_or_default()
+    static GUID: GuidCell = GuidCell::new();
+    GUID.get(|| to_xml(&describe("")))
 }
 
 /// The complete `modelDescription.xml`.

@@ -43,7 +43,7 @@
 mod description;
 
 use description::{vr, Causality, Variable, VARIABLES};
-use fmi2_export::{Category, Context, FmiError, FmiResult, Slave, State, FMI2_OK};
+use fmi2_export::{Context, FmiError, FmiResult, Slave, State, FMI2_OK};
 
 /// The instance: everything fmi2Reset returns to its start value and an FMU state saves.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -173,17 +173,8 @@ impl Slave for Exo {
         self.stop_time = stop.unwrap_or(f64::INFINITY);
         Ok(FMI2_OK)
     }
-
-    fn enter_initialization_mode(&mut self, cx: &Context) -> FmiResult {
-        cx.logger
-            .log(FMI2_OK, Category::Calls, "entered initialization mode");
-        Ok(FMI2_OK)
-    }
-
-    /// τ_m = u_m: the motor starts in steady state.
-    fn exit_initialization_mode(&mut self, cx: &Context) -> FmiResult {
+    fn exit_initialization_mode(&mut self, _: &Context) -> FmiResult {
         self.motor_torque = self.motor_command;
-        cx.logger.log(FMI2_OK, Category::Calls, "step mode");
         Ok(FMI2_OK)
     }
 
@@ -233,10 +224,9 @@ impl Slave for Exo {
                 "currentCommunicationPoint {t} is not the instance's time {now}"
             ));
         } else if beyond(t + h, self.stop_time) {
-            let stop = self.stop_time;
+            let (end, stop) = (t + h, self.stop_time);
             return refuse(format!(
-                "the step to {} goes beyond the stop time {stop}",
-                t + h
+                "the step to {end} goes beyond the stop time {stop}"
             ));
         }
         self.time = t;
@@ -273,10 +263,9 @@ impl Slave for Exo {
         let mut want = Vec::new();
         Self::serialize(self, &mut want);
         if payload.len() != want.len() {
-            let n = payload.len();
+            let (n, m) = (payload.len(), want.len());
             return refuse(format!(
-                "payload of {n} bytes, an Exoskeleton state has {}",
-                want.len()
+                "payload of {n} bytes, an Exoskeleton state has {m}"
             ));
         }
         let mut words = payload.chunks_exact(8).filter_map(|w| w.try_into().ok());

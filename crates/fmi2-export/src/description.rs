@@ -251,7 +251,6 @@ pub struct Unknown {
     pub dependencies: Option<String>,
 }
 
-
 /// The XML text of `md`, indented, without a trailing newline.
 pub fn to_xml(md: &ModelDescription) -> String {
     let cfg = serde_xml_rs::SerdeXml::new().emitter(xml::EmitterConfig::new().perform_indent(true));
@@ -263,4 +262,152 @@ pub fn to_xml(md: &ModelDescription) -> String {
 /// Parses a `modelDescription.xml` (for tests and tools).
 pub fn parse(xml: &str) -> Result<ModelDescription, serde_xml_rs::Error> {
     serde_xml_rs::from_str(xml)
+}
+
+impl CoSimulation {
+    /// The capabilities of an FMU of this crate: any communication step, FMU states
+    /// (get, set, serialize), its own memory management, any number of instances, no
+    /// directional derivatives.
+    pub fn of(model_identifier: &str) -> Self {
+        Self {
+            model_identifier: model_identifier.into(),
+            can_handle_variable_communication_step_size: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            can_not_use_memory_management_functions: true,
+            can_be_instantiated_only_once_per_process: false,
+            provides_directional_derivative: false,
+        }
+    }
+}
+
+impl UnitDefinitions {
+    /// Units from (name, SI base-unit exponents of kg, m, s, mol, rad, factor).
+    pub fn of(units: &[(&str, [i32; 5], f64)]) -> Self {
+        let e = |x: i32| (x != 0).then_some(x);
+        Self {
+            units: units
+                .iter()
+                .map(|(name, x, f)| Unit {
+                    name: (*name).into(),
+                    base_unit: BaseUnit {
+                        kg: e(x[0]),
+                        m: e(x[1]),
+                        s: e(x[2]),
+                        mol: e(x[3]),
+                        rad: e(x[4]),
+                        factor: (*f != 1.0).then_some(*f),
+                    },
+                })
+                .collect(),
+        }
+    }
+}
+
+impl LogCategories {
+    /// The crate's categories ([`crate::logger::CATEGORIES`]) with the FMU's descriptions.
+    pub fn of(descriptions: [&str; 4]) -> Self {
+        Self {
+            categories: crate::logger::CATEGORIES
+                .iter()
+                .zip(descriptions)
+                .map(|(n, d)| LogCategory {
+                    name: (*n).into(),
+                    description: d.into(),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// Characters of a GUID, `{8-4-4-4-12}` hex digits.
+const GUID_LEN: usize = 38;
+
+/// The GUID of an FMU binary's own description, computed once. It is kept as bytes in the
+/// static, not as a `String`: a heap block owned by a static would leak at every dlclose
+/// of the FMU binary.
+pub struct GuidCell(std::sync::OnceLock<[u8; GUID_LEN]>);
+
+impl GuidCell {
+    /// An empty cell, for a `static`.
+    pub const fn new() -> Self {
+        Self(std::sync::OnceLock::new())
+    }
+
+    /// The GUID: [`guid_of`](crate::framing::guid_of) of `text()` (the description written
+    /// with an empty GUID), computed at the first call.
+    pub fn get(&'static self, text: impl FnOnce() -> String) -> &'static str {
+        let bytes = self.0.get_or_init(|| {
+            let mut g = [b'0'; GUID_LEN];
+            let s = crate::framing::guid_of(&text());
+            // every field of guid_of is masked to its width: always GUID_LEN characters
+            if s.len() == GUID_LEN {
+                g.copy_from_slice(s.as_bytes());
+            }
+            g
+        });
+        std::str::from_utf8(bytes).unwrap_or_default()
+    }
+}
+
+impl Default for GuidCell {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl ScalarVariable {
+    /// A Real variable. `causality` is one of `parameter` (variability `fixed`, initial
+    /// `exact`), `input`, `output` (initial `calculated`) or `independent` (all
+    /// `continuous`); infinite bounds are left out.
+    pub fn real(
+        name: &str,
+        value_reference: u32,
+        description: &str,
+        causality: &str,
+        unit: Option<&str>,
+        (min, max): (f64, f64),
+        start: Option<f64>,
+    ) -> Self {
+        let (variability, initial) = match causality {
+            "parameter" => ("fixed", Some("exact")),
+            "output" => ("continuous", Some("calculated")),
+            _ => ("continuous", None),
+        };
+        let bound = |b: f64| b.is_finite().then_some(b);
+        Self {
+            name: name.into(),
+            value_reference,
+            description: description.into(),
+            causality: causality.into(),
+            variability: variability.into(),
+            initial: initial.map(str::to_owned),
+            real: Some(RealType {
+                unit: unit.map(str::to_owned),
+                min: bound(min),
+                max: bound(max),
+                start,
+            }),
+            boolean: None,
+        }
+    }
+}
+
+impl Unknowns {
+    /// `<Unknown>`s from (1-based index, the 1-based indices it depends on directly).
+    pub fn of(entries: impl IntoIterator<Item = (usize, Vec<usize>)>) -> Self {
+        Self {
+            unknowns: entries
+                .into_iter()
+                .map(|(index, mut deps)| {
+                    deps.sort_unstable();
+                    let d: Vec<String> = deps.iter().map(usize::to_string).collect();
+                    Unknown {
+                        index,
+                        dependencies: Some(d.join(" ")),
+                    }
+                })
+                .collect(),
+        }
+    }
 }
