@@ -1,11 +1,11 @@
 //! `arm26`: the master. Loads `Arm26.fmu` like any importer and runs the paper's
 //! experiments. `arm26 --help` explains each command.
 
-use arm26::master::paper::experiments::{self, Report};
-use arm26::master::paper::control_setting::ControlParams;
-use arm26::master::output::summary;
-use arm26::master::Fmu;
 use arm26::master::files::RunDir;
+use arm26::master::output::summary;
+use arm26::master::paper::control_setting::ControlParams;
+use arm26::master::paper::experiments::{self, Report};
+use arm26::master::Fmu;
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -188,7 +188,10 @@ fn load(common: &Common, dir: &Path) -> Result<(Arc<Fmu>, ControlParams), String
             let exe =
                 std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
             let out = dir.join("Arm26.fmu");
-            arm26::master::fmu::package::write_fmu(&arm26::master::fmu::package::find_library(&exe), &out)?;
+            arm26::master::fmu::package::write_fmu(
+                &arm26::master::fmu::package::find_library(&exe),
+                &out,
+            )?;
             out
         }
     };

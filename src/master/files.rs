@@ -45,10 +45,7 @@ pub fn unregister_temporary(path: &Path) {
 /// and SIGHUP and exits with status 130. Call once, from `main`.
 pub fn on_signals_clean_up() -> Result<(), String> {
     ctrlc::set_handler(|| {
-        let paths = TEMPORARY
-            .lock()
-            .map(|t| t.clone())
-            .unwrap_or_default();
+        let paths = TEMPORARY.lock().map(|t| t.clone()).unwrap_or_default();
         for p in paths.iter().rev() {
             let _ = std::fs::remove_dir_all(p);
         }
@@ -63,6 +60,17 @@ pub fn on_signals_clean_up() -> Result<(), String> {
 /// survives a crash. On any failure the old file is intact, the temporary file removed, and
 /// the error says so.
 pub fn write_atomic(path: &Path, bytes: &[u8], durable: bool) -> Result<(), String> {
+    write_atomic_with(path, bytes, durable, |p| std::fs::File::create(p))
+}
+
+/// [`write_atomic`] with the temporary file opened by `create` (the tests pass a writer
+/// that fails part-way, as a full disk does).
+fn write_atomic_with<W: Write + Syncable>(
+    path: &Path,
+    bytes: &[u8],
+    durable: bool,
+    create: impl FnOnce(&Path) -> std::io::Result<W>,
+) -> Result<(), String> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
@@ -76,10 +84,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8], durable: bool) -> Result<(), Stri
         std::process::id()
     ));
     let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
+        let mut f = create(&tmp)?;
         f.write_all(bytes)?;
+        f.flush()?;
         if durable {
-            f.sync_all()?;
+            f.sync()?;
         }
         drop(f);
         std::fs::rename(&tmp, path)?;
@@ -99,6 +108,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8], durable: bool) -> Result<(), Stri
     })
 }
 
+/// A file that can be synced to disk.
+trait Syncable {
+    /// `fsync`.
+    fn sync(&mut self) -> std::io::Result<()>;
+}
+
+impl Syncable for std::fs::File {
+    fn sync(&mut self) -> std::io::Result<()> {
+        self.sync_all()
+    }
+}
+
 /// Reads a file of at most `cap` bytes as UTF-8 text (a UTF-8 byte-order mark is
 /// dropped). The error names the file and the cap.
 pub fn read_capped(path: &Path, cap: u64) -> Result<String, String> {
@@ -115,7 +136,10 @@ pub fn read_capped(path: &Path, cap: u64) -> Result<String, String> {
     }
     let text = String::from_utf8(bytes)
         .map_err(|e| format!("{}: not UTF-8 text ({e})", path.display()))?;
-    Ok(text.strip_prefix('\u{feff}').map(str::to_owned).unwrap_or(text))
+    Ok(text
+        .strip_prefix('\u{feff}')
+        .map(str::to_owned)
+        .unwrap_or(text))
 }
 
 /// An output folder owned by one run: everything goes into [`RunDir::path`] (a staging
@@ -165,8 +189,8 @@ impl RunDir {
                     target.display()
                 ));
             }
-            let mut entries = std::fs::read_dir(target)
-                .map_err(|e| format!("{}: {e}", target.display()))?;
+            let mut entries =
+                std::fs::read_dir(target).map_err(|e| format!("{}: {e}", target.display()))?;
             let empty = entries.next().is_none();
             if !empty && !target.join(MARKER).exists() {
                 return Err(format!(
@@ -178,6 +202,7 @@ impl RunDir {
         }
         let lock = sibling(target, "lock");
         Self::take_lock(&lock, target)?;
+        Self::remove_stale_staging(target);
         let staging = sibling(target, &format!("partial-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&staging);
         if let Err(e) = std::fs::create_dir(&staging) {
@@ -231,6 +256,26 @@ impl RunDir {
             }
         }
         Err(format!("--out {}: cannot take its lock", target.display()))
+    }
+
+    /// Removes the staging folders of runs of `target` that were killed (their pid is no
+    /// longer alive); called with the lock held.
+    fn remove_stale_staging(target: &Path) {
+        let prefix = sibling(target, "partial-");
+        let (Some(dir), Some(stem)) = (prefix.parent(), prefix.file_name()) else {
+            return;
+        };
+        let stem = stem.to_string_lossy().into_owned();
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for e in entries.filter_map(Result::ok) {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let pid = name.strip_prefix(&stem).and_then(|p| p.parse::<u32>().ok());
+            if pid.is_some_and(|p| p != std::process::id() && !alive(p)) {
+                let _ = std::fs::remove_dir_all(e.path());
+            }
+        }
     }
 
     /// The folder to write into.
@@ -319,6 +364,55 @@ mod tests {
         let _ = std::fs::remove_dir_all(&d);
     }
 
+    /// A file that takes `room` bytes, then fails as a full disk does (ENOSPC).
+    struct FullDisk {
+        file: std::fs::File,
+        room: usize,
+    }
+
+    impl Write for FullDisk {
+        fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+            if self.room == 0 {
+                return Err(std::io::Error::from_raw_os_error(28));
+            }
+            let n = b.len().min(self.room);
+            self.room -= n;
+            self.file.write(&b[..n])
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            self.file.flush()
+        }
+    }
+
+    impl Syncable for FullDisk {
+        fn sync(&mut self) -> std::io::Result<()> {
+            self.file.sync_all()
+        }
+    }
+
+    #[test]
+    fn a_full_disk_leaves_the_parameter_file_intact() {
+        let d = scratch("full");
+        let f = d.join("control.json");
+        std::fs::write(&f, "{\"old\": true}").expect("old");
+        let e = write_atomic_with(&f, &[b'x'; 4096], true, |p| {
+            Ok(FullDisk {
+                file: std::fs::File::create(p)?,
+                room: 100,
+            })
+        })
+        .unwrap_err();
+        assert!(e.contains("the old file is unchanged"), "{e}");
+        assert_eq!(std::fs::read(&f).expect("kept"), b"{\"old\": true}");
+        let names: Vec<String> = std::fs::read_dir(&d)
+            .expect("ls")
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names, ["control.json"], "the temporary file was left");
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
     #[test]
     fn a_run_folder_never_mixes_two_runs_and_refuses_foreign_files() {
         let d = scratch("rundir");
@@ -335,7 +429,10 @@ mod tests {
         let run = RunDir::begin(&out).expect("second run");
         std::fs::write(run.path().join("c.csv"), "2").expect("c");
         run.commit().expect("commit");
-        assert!(!out.join("a.csv").exists(), "files of the earlier run were left");
+        assert!(
+            !out.join("a.csv").exists(),
+            "files of the earlier run were left"
+        );
         assert!(out.join("c.csv").exists());
         // a failing run (dropped) leaves the earlier result
         let run = RunDir::begin(&out).expect("third run");
@@ -348,7 +445,10 @@ mod tests {
         std::fs::write(mine.join("control.json"), "{}").expect("json");
         let e = RunDir::begin(&mine).unwrap_err();
         assert!(e.contains("no run of arm26 wrote"), "{e}");
-        assert_eq!(std::fs::read(mine.join("control.json")).expect("kept"), b"{}");
+        assert_eq!(
+            std::fs::read(mine.join("control.json")).expect("kept"),
+            b"{}"
+        );
         let left: Vec<_> = std::fs::read_dir(&d)
             .expect("ls")
             .filter_map(|e| e.ok())
