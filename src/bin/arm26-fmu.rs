@@ -1,6 +1,8 @@
 //! Packages `Arm26.fmu` from the release build of the library (`crates/arm26-fmu`).
 //!
 //! `cargo run --release --bin arm26-fmu [-- --out target/fmu/Arm26.fmu]` writes the FMU
+//! from the library built into this program (`build.rs`; else the one beside it, or
+//! `--library FILE`)
 //! (modelDescription.xml, binaries/linux64/Arm26.so, documentation/index.html); the
 //! description and the page are the committed `fmu/` files, which the FMU crate's tests
 //! regenerate from its variable table.
@@ -34,13 +36,15 @@ fn run() -> Result<(), String> {
             other => return Err(format!("unknown argument {other:?} (see --help)")),
         }
     }
-    let lib = match lib {
-        Some(l) => l,
-        None => arm26::master::fmu::package::find_library(
-            &std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?,
-        ),
-    };
-    arm26::master::fmu::package::write_fmu(&lib, &out)?;
+    use arm26::master::fmu::package;
+    match lib {
+        Some(l) => package::write_fmu(&l, &out)?,
+        None => {
+            let exe =
+                std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
+            package::write_fmu_bytes(&package::default_library(&exe)?, &out)?
+        }
+    }
     println!(
         "wrote {} (GUID {})",
         out.display(),

@@ -28,7 +28,8 @@ struct Common {
     /// time), so the program runs from any directory.
     #[arg(long)]
     params: Option<PathBuf>,
-    /// The FMU to load; by default one is packaged from the library built with this program.
+    /// The FMU to load; by default one is packaged from the library built into this
+    /// program (else the libarm26.so beside it).
     #[arg(long)]
     fmu: Option<PathBuf>,
     /// Output directory for CSVs, the summary and the figures.
@@ -188,10 +189,8 @@ fn load(common: &Common, dir: &Path) -> Result<(Arc<Fmu>, ControlParams), String
             let exe =
                 std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
             let out = dir.join("Arm26.fmu");
-            arm26::master::fmu::package::write_fmu(
-                &arm26::master::fmu::package::find_library(&exe),
-                &out,
-            )?;
+            use arm26::master::fmu::package;
+            package::write_fmu_bytes(&package::default_library(&exe)?, &out)?;
             out
         }
     };

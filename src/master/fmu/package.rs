@@ -19,6 +19,30 @@ pub fn guid() -> Result<String, String> {
         .map_err(|e| format!("fmu/modelDescription.xml: {e}"))
 }
 
+/// The FMU library built into this program (see `build.rs`), if the build could make it.
+#[cfg(arm26_embedded)]
+pub const EMBEDDED_LIBRARY: Option<&[u8]> = Some(include_bytes!(env!("ARM26_EMBEDDED_LIBRARY")));
+/// The FMU library built into this program (see `build.rs`), if the build could make it.
+#[cfg(not(arm26_embedded))]
+pub const EMBEDDED_LIBRARY: Option<&[u8]> = None;
+
+/// The library `Arm26.fmu` is packaged from when none is named: the one built into this
+/// program, else the one beside the executable `exe` ([`find_library`]).
+pub fn default_library(exe: &Path) -> Result<std::borrow::Cow<'static, [u8]>, String> {
+    match EMBEDDED_LIBRARY {
+        Some(b) => Ok(std::borrow::Cow::Borrowed(b)),
+        None => {
+            let lib = find_library(exe);
+            std::fs::read(&lib).map(std::borrow::Cow::Owned).map_err(|e| {
+                format!(
+                    "cannot read the library {}: {e} (this program was built without its FMU library; build it with cargo build --release at the workspace root)",
+                    lib.display()
+                )
+            })
+        }
+    }
+}
+
 /// The compiled library next to `exe` (a program of this workspace): `libarm26.so` beside
 /// it or in `deps/`, where `cargo run`/`cargo test` leave the fresh build; the newer one.
 pub fn find_library(exe: &Path) -> PathBuf {
@@ -67,13 +91,18 @@ pub fn write_fmu(lib: &Path, out: &Path) -> Result<(), String> {
             lib.display()
         )
     })?;
+    write_fmu_bytes(&so, out)
+}
+
+/// Packages the library `so` (its bytes) into the FMU `out`.
+pub fn write_fmu_bytes(so: &[u8], out: &Path) -> Result<(), String> {
     let xml = MODEL_DESCRIPTION;
     let html = DOCUMENTATION;
     write_archive(
         out,
         &[
             ("modelDescription.xml", xml.as_bytes()),
-            ("binaries/linux64/Arm26.so", &so),
+            ("binaries/linux64/Arm26.so", so),
             ("documentation/index.html", html.as_bytes()),
         ],
     )
