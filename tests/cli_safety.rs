@@ -162,32 +162,47 @@ fn a_new_run_replaces_an_old_one_whole_and_a_folder_of_yours_is_refused() {
     assert!(text(&o).contains("lies inside it"), "{}", text(&o));
 }
 
-#[test]
-fn a_second_run_is_refused_and_sigterm_keeps_the_earlier_result() {
-    let d = scratch("sigterm");
+/// An earlier complete result in `<d>/out`, then a long `reproduce` into it that `act`
+/// gets to interfere with once it holds the lock; returns the earlier listing and the
+/// long run's exit status and pid.
+fn long_run_over_an_earlier_result(
+    d: &Path,
+    act: impl FnOnce(&Child),
+) -> (Vec<(String, u64)>, std::process::ExitStatus, u32) {
     let out = d.join("out");
     let out_s = out.to_string_lossy().into_owned();
-    let o = run(&d, &["run", "reference", "--out", &out_s]);
+    let o = run(d, &["run", "reference", "--out", &out_s]);
     assert!(o.status.success(), "{}", text(&o));
     let earlier = listing(&out);
-    let params = long_params(&d);
-    let mut long = arm26(&d, &["reproduce", "--params", &params, "--out", &out_s])
+    let params = long_params(d);
+    let mut long = arm26(d, &["reproduce", "--params", &params, "--out", &out_s])
         .spawn()
         .expect("spawn");
     wait_for(&d.join(".out.lock"), &mut long);
-    let second = run(&d, &["run", "reference", "--out", &out_s]);
-    assert!(!second.status.success());
-    assert!(
-        text(&second).contains(&format!("another run (pid {})", long.id())),
-        "{}",
-        text(&second)
-    );
-    // let it unpack its FMU and start running, then interrupt it
-    std::thread::sleep(Duration::from_millis(300));
-    signal(&long, "-TERM");
+    act(&long);
     let st = long.wait().expect("wait");
+    (earlier, st, long.id())
+}
+
+#[test]
+fn a_second_run_is_refused_and_sigterm_keeps_the_earlier_result() {
+    let d = scratch("sigterm");
+    let (earlier, st, _) = long_run_over_an_earlier_result(&d, |long| {
+        let out = d.join("out").to_string_lossy().into_owned();
+        let second = run(&d, &["run", "reference", "--out", &out]);
+        assert!(!second.status.success());
+        let want = format!("another run (pid {})", long.id());
+        assert!(text(&second).contains(&want), "{}", text(&second));
+        // let it unpack its FMU and start running, then interrupt it
+        std::thread::sleep(Duration::from_millis(300));
+        signal(long, "-TERM");
+    });
     assert_eq!(st.code(), Some(130), "{st}");
-    assert_eq!(listing(&out), earlier, "the earlier result changed");
+    assert_eq!(
+        listing(&d.join("out")),
+        earlier,
+        "the earlier result changed"
+    );
     assert!(hidden(&d).is_empty(), "left behind: {:?}", hidden(&d));
     let tmp = listing(&d.join("tmp"));
     assert!(tmp.is_empty(), "temporary files left: {tmp:?}");
@@ -196,29 +211,25 @@ fn a_second_run_is_refused_and_sigterm_keeps_the_earlier_result() {
 #[test]
 fn sigkill_leaves_the_earlier_result_and_a_folder_marked_incomplete() {
     let d = scratch("sigkill");
-    let out = d.join("out");
-    let out_s = out.to_string_lossy().into_owned();
-    let o = run(&d, &["run", "reference", "--out", &out_s]);
-    assert!(o.status.success(), "{}", text(&o));
-    let earlier = listing(&out);
-    let params = long_params(&d);
-    let mut long = arm26(&d, &["reproduce", "--params", &params, "--out", &out_s])
-        .spawn()
-        .expect("spawn");
-    wait_for(&d.join(".out.lock"), &mut long);
-    std::thread::sleep(Duration::from_millis(300));
-    signal(&long, "-KILL");
-    let st = long.wait().expect("wait");
+    let (earlier, st, pid) = long_run_over_an_earlier_result(&d, |long| {
+        std::thread::sleep(Duration::from_millis(300));
+        signal(long, "-KILL");
+    });
     assert_eq!(st.code(), None, "not killed: {st}");
-    assert_eq!(listing(&out), earlier, "the earlier result changed");
-    let partial = format!(".out.partial-{}", long.id());
+    assert_eq!(
+        listing(&d.join("out")),
+        earlier,
+        "the earlier result changed"
+    );
+    let partial = format!(".out.partial-{pid}");
     assert!(
         hidden(&d).contains(&partial),
         "no folder marked incomplete: {:?}",
         hidden(&d)
     );
     // the next run takes over the stale lock and removes the dead run's staging folder
-    let o = run(&d, &["run", "reference", "--out", &out_s]);
+    let out = d.join("out").to_string_lossy().into_owned();
+    let o = run(&d, &["run", "reference", "--out", &out]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(hidden(&d).is_empty(), "left behind: {:?}", hidden(&d));
 }

@@ -26,6 +26,7 @@
 pub mod bayes;
 pub mod gp;
 pub mod pattern;
+pub mod problems;
 pub mod rng;
 
 pub use bayes::{bayes_minimize, expected_improvement, BayesOptions};
