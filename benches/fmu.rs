@@ -10,11 +10,11 @@ mod support;
 #[path = "../crates/arm26-fmu/src/vr.rs"]
 #[allow(dead_code)]
 mod vr;
-use vr::*;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;
 use arm26::simulation::Simulation;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use vr::*;
 
 fn benches(c: &mut Criterion) {
     let fmu = arm26::master::Fmu::load(support::package("bench")).unwrap_or_else(|e| panic!("{e}"));

@@ -29,7 +29,6 @@ fn ok(v: f64) -> Result<f64, Infallible> {
     Ok(v)
 }
 
-
 /// The tracking cost's minimum: best of a 101 × 101 grid, refined by pattern search.
 fn tracking_minimum() -> f64 {
     let mut best = (f64::INFINITY, vec![]);

@@ -21,10 +21,10 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use common::{table, Causality, Type};
-use common::vr::*;
 use arm26::master::{Fmu, Instance};
 use arm26::reference;
+use common::vr::*;
+use common::{table, Causality, Type};
 use std::sync::Arc;
 use std::time::Instant;
 

@@ -5,9 +5,9 @@
 
 mod common;
 use arm26::master::calibration::calibrate::{self, ReflexSearch};
-use arm26::master::cosim::{self, RunSpec};
 use arm26::master::calibration::explore::{self, Setting};
 use arm26::master::calibration::open_loop_fit::{self, FitBudget};
+use arm26::master::cosim::{self, RunSpec};
 use arm26::master::paper::control_setting::ControlParams;
 
 fn params() -> ControlParams {
@@ -35,7 +35,8 @@ fn the_equilibria_hold_the_arm_still_for_one_second() {
         ("flexion_dynamic", &p.flexion_dynamic),
         ("extension_dynamic", &p.extension_dynamic),
     ] {
-        let e = open_loop_fit::equilibria(&fmu, m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+        let e =
+            open_loop_fit::equilibria(&fmu, m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
         assert!(
             e.residuals.iter().all(|r| *r <= 1e-9),
             "{name}: residuals {:?}",
@@ -105,7 +106,8 @@ fn a_fit_on_the_explore_grid_tracks_minimum_jerk_on_the_fine_grid() {
     };
     let fit = open_loop_fit::fit_open_loop(&fmu, &p, &m, &budget).unwrap_or_else(|e| panic!("{e}"));
     (m.u_acc, m.t1) = (fit.u_acc, fit.t1);
-    let open = open_loop_fit::open_loop(&fmu, &m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+    let open =
+        open_loop_fit::open_loop(&fmu, &m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
     let spec = RunSpec {
         duration: m.t2,
         ..calibrate::movement_spec(&p, &m, open, "fine")

@@ -6,8 +6,8 @@
 
 mod common;
 use arm26::master::cosim;
-use arm26::master::paper::experiments::{self, Report};
 use arm26::master::paper::control_setting::ControlParams;
+use arm26::master::paper::experiments::{self, Report};
 use std::sync::OnceLock;
 
 fn params() -> ControlParams {

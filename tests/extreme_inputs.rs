@@ -23,11 +23,11 @@
 //! The figures printed by each test (`--nocapture`) are those of the README's table.
 
 mod common;
-use common::{table, Causality, Type};
-use common::vr::*;
 use arm26::master::{ImportError, Instance};
 use arm26::model::{ArmParams, N_MUSCLES};
 use arm26::reference;
+use common::vr::*;
+use common::{table, Causality, Type};
 use std::f64::consts::PI;
 use std::time::{Duration, Instant};
 

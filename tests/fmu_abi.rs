@@ -3,9 +3,9 @@
 //! and the host process survives.
 
 mod common;
-use common::vr::*;
 use arm26::master::fmu::importer::RawCall;
 use arm26::master::{ImportError, Instance, Instantiate, Success};
+use common::vr::*;
 
 const ERROR: i32 = 3;
 

@@ -4,11 +4,11 @@
 //! native `Simulation` exactly.
 
 mod common;
-use common::vr::*;
 use arm26::master::Instance;
 use arm26::model::{Arm26, ArmParams};
 use arm26::reference;
 use arm26::simulation::Simulation;
+use common::vr::*;
 
 /// The reference flexion with a 1 ms communication step, optionally with an elbow torque
 /// impulse; returns the elbow angle and the flexor force after every step.

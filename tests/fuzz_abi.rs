@@ -405,7 +405,10 @@ fn regenerate_corpus() {
     let payload = valid[20..valid.len() - 8].to_vec();
     let n_settings = t.model.n_settings();
     let flag_at = 18 + 8 * n_settings;
-    assert_eq!(payload[flag_at], 1, "layout as in crates/arm26-fmu/src/snapshot.rs and crates/fmi2-export/src/framing.rs");
+    assert_eq!(
+        payload[flag_at], 1,
+        "layout as in crates/arm26-fmu/src/snapshot.rs and crates/fmi2-export/src/framing.rs"
+    );
     let with = |f: &dyn Fn(&mut Vec<u8>)| {
         let mut p = payload.clone();
         f(&mut p);

@@ -148,13 +148,19 @@ fn the_logger_shim_formats_and_survives_odd_input() {
 }
 
 /// An archive whose description is Arm26's with another modelIdentifier, plus `extra`.
-fn with_identifier(name: &str, id: &str, extra: impl FnOnce(&mut zip::ZipWriter<std::fs::File>)) -> PathBuf {
+fn with_identifier(
+    name: &str,
+    id: &str,
+    extra: impl FnOnce(&mut zip::ZipWriter<std::fs::File>),
+) -> PathBuf {
     let path = tmp(name);
     let mut z = zip::ZipWriter::new(std::fs::File::create(&path).expect("create"));
     let o = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", o).expect("entry");
-    let xml = arm26::master::fmu::package::MODEL_DESCRIPTION
-        .replace("modelIdentifier=\"Arm26\"", &format!("modelIdentifier=\"{id}\""));
+    let xml = arm26::master::fmu::package::MODEL_DESCRIPTION.replace(
+        "modelIdentifier=\"Arm26\"",
+        &format!("modelIdentifier=\"{id}\""),
+    );
     z.write_all(xml.as_bytes()).expect("write");
     extra(&mut z);
     z.finish().expect("finish");
@@ -166,8 +172,7 @@ fn a_model_identifier_that_is_not_a_c_identifier_is_refused() {
     // a library outside the FMU that a path identifier would otherwise load
     let outside = tmp("outside.so");
     let fmu = common::load_fmu();
-    std::fs::copy(fmu.dir().join("binaries/linux64/Arm26.so"), &outside)
-        .expect("copy the library");
+    std::fs::copy(fmu.dir().join("binaries/linux64/Arm26.so"), &outside).expect("copy the library");
     let stem = outside.with_extension("");
     for id in [
         "../../../outside".to_owned(),
@@ -207,13 +212,16 @@ fn zip_bombs_and_oversized_archives_are_refused_before_unpacking() {
         ..Limits::default()
     };
     match Fmu::load_with(&bomb, &small) {
-        Err(e @ ImportError::TooLarge(_)) => assert!(e.to_string().contains("bytes unpacked"), "{e}"),
+        Err(e @ ImportError::TooLarge(_)) => {
+            assert!(e.to_string().contains("bytes unpacked"), "{e}")
+        }
         other => panic!("expected TooLarge, got {other:?}"),
     }
     // too many entries
     let many = with_identifier("many.fmu", "Arm26", |z| {
         for k in 0..50 {
-            z.start_file(format!("resources/{k}.txt"), o).expect("entry");
+            z.start_file(format!("resources/{k}.txt"), o)
+                .expect("entry");
         }
     });
     let few = Limits {

@@ -17,10 +17,10 @@
 //! here: it moves with page reuse and other tests' threads; the bench reports it.
 
 mod common;
-use common::{table, Causality, Type};
-use common::vr::*;
 use arm26::master::{Fmu, Instance};
 use arm26::reference;
+use common::vr::*;
+use common::{table, Causality, Type};
 use std::sync::{Arc, Mutex};
 
 /// Communication steps of the 1 s flexion (1 ms).

@@ -17,8 +17,8 @@
 //! and say so.
 
 mod common;
-use common::vr::*;
 use common::c_build;
+use common::vr::*;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -117,10 +117,7 @@ fn rust_side_payload() {
     let stim: Vec<u32> = (0..6).map(|k| ARM26_VR_STIMULATION + k).collect();
     let outs: Vec<u32> = common::table()
         .iter()
-        .filter(|v| {
-            v.causality == common::Causality::Output
-                && v.ty == common::Type::Real
-        })
+        .filter(|v| v.causality == common::Causality::Output && v.ty == common::Type::Real)
         .map(|v| v.vr)
         .collect();
     let mut values = vec![0.0; outs.len()];

@@ -6,10 +6,10 @@
 //! The spindle reflex samples the fibre lengths and velocities on the uniform grid only
 //! (its delay line is a ring buffer of whole steps); between grid points its output is held.
 
-use crate::master::fmu::importer::{Fmu, ImportError, Instance};
 use super::trace::Trace;
 use crate::control::reflex::total;
 use crate::control::{JointFeedback, JointPd, ReflexGains, SpindleReflex, Triphasic};
+use crate::master::fmu::importer::{Fmu, ImportError, Instance};
 use crate::model::{MUSCLE_NAMES, N_MUSCLES};
 use std::fmt;
 use std::sync::Arc;
@@ -185,7 +185,10 @@ impl Vrs {
             torque: fmu.real("elbow.external_torque")?,
             inertia: fmu.real("elbow.extra_inertia")?,
             damping: fmu.real("elbow.extra_damping")?,
-            muscles_active: fmu.vr("muscles_active", crate::master::fmu::description::VarType::Boolean)?,
+            muscles_active: fmu.vr(
+                "muscles_active",
+                crate::master::fmu::description::VarType::Boolean,
+            )?,
             initial_angle: fmu.real("elbow.initial_angle")?,
             outputs: recorded_outputs()
                 .iter()

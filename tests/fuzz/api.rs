@@ -4,8 +4,8 @@
 //! (`src/master/logger.c`) collecting messages per instance, counting allocators, and a
 //! stepFinished callback that must never be called (steps are synchronous).
 
-use fmi2_export::ffi::*;
 use arm26::master::fmu::log::{arm26_master_logger, LogEnv, LogMessage};
+use fmi2_export::ffi::*;
 use std::ffi::c_void;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};

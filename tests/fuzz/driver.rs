@@ -28,8 +28,8 @@ use super::oracle::{
     OK, WARNING,
 };
 use super::rng::Rng;
-use fmi2_export::ffi::*;
 use arm26::master::fmu::log::LogMessage;
+use fmi2_export::ffi::*;
 use std::collections::{BTreeMap, VecDeque};
 use std::ffi::{c_char, CStr, CString};
 use std::fmt::Write as _;

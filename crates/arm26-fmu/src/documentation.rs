@@ -18,11 +18,11 @@ fn num(v: Option<f64>) -> String {
 pub fn index_html() -> String {
     let mut rows = String::new();
     for v in variables::table() {
-        let ty = match v.ty {
+        let ty = match v.ty() {
             Type::Real => "Real",
             Type::Boolean => "Boolean",
         };
-        let start = match (v.ty, v.start) {
+        let start = match (v.ty(), v.start()) {
             (Type::Boolean, Some(s)) => {
                 if s != 0.0 {
                     "true".into()
@@ -35,27 +35,21 @@ pub fn index_html() -> String {
         rows.push_str(&format!(
             "<tr><td>{}</td><td><code>{}</code></td><td>{:?}</td><td>{ty}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             v.vr,
-            esc(&v.name),
-            v.causality,
-            v.unit.unwrap_or(""),
-            num(v.min),
-            num(v.max),
+            esc(&v.name().to_string()),
+            v.causality(),
+            v.unit().unwrap_or(""),
+            num(v.min()),
+            num(v.max()),
             start,
-            esc(&v.description)
+            esc(&v.description().to_string())
         ));
     }
-    let n_in = variables::table()
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .count();
-    let n_out = variables::table()
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .count();
-    let n_par = variables::table()
-        .iter()
-        .filter(|v| v.causality == Causality::Parameter)
-        .count();
+    let count = |c| variables::table().filter(|v| v.causality() == c).count();
+    let (n_in, n_out, n_par) = (
+        count(Causality::Input),
+        count(Causality::Output),
+        count(Causality::Parameter),
+    );
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>Arm26 FMU</title>

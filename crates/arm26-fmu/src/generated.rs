@@ -155,18 +155,17 @@ fn model_structure_lists_every_output_with_its_index() {
         "acceleration depends on the six joint inputs"
     );
     // every table variable appears with its vr and causality
-    for (v, x) in table().iter().zip(vars) {
+    for (v, x) in table().zip(vars) {
         assert_eq!(
-            (v.vr, v.name.as_str()),
-            (x.value_reference, x.name.as_str())
+            (v.vr, v.name().to_string()),
+            (x.value_reference, x.name.clone())
         );
-        let c = match v.causality {
+        let c = match v.causality() {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
             Causality::Independent => "independent",
         };
-        assert_eq!(c, x.causality, "{}", v.name);
+        assert_eq!(c, x.causality, "{}", v.name());
     }
 }
-

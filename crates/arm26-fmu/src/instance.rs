@@ -6,13 +6,12 @@
 //!
 //! [`Slave`]: fmi2_export::Slave
 
-use crate::variables::{self, Access, Causality, Config, InputSlot, Tables, Type, Variable};
+use crate::variables::{self, Causality, Config, InputSlot, SettingMut, Type, Variable};
 use crate::vr::ARM26_VR_TOLERANCE;
-use fmi2_export::{Category, FmiError, FmiResult, Logger, State, FMI2_OK, FMI2_WARNING};
 use arm26_model::model::{state, Arm26, Evaluation, Inputs, JOINT_NAMES, N_JOINTS};
 use arm26_model::simulation::{InitialConditions, SavedState, Simulation};
 use arm26_model::solver::Control;
-use std::sync::Arc;
+use fmi2_export::{Category, FmiError, FmiResult, Logger, State, FMI2_OK, FMI2_WARNING};
 
 /// Bound of the joint speeds [rad/s] after every communication step (and in a restored FMU
 /// state): 1000 rad/s is 160 turns per second, 20–50 times the fastest human arm
@@ -28,7 +27,7 @@ pub const MAX_JOINT_ANGLE: f64 = 1e6;
 /// Whether a simulation and its evaluation are physical: every state component and every
 /// output finite, the joint speeds within ±[`MAX_JOINT_SPEED`] and the angles within
 /// ±[`MAX_JOINT_ANGLE`]. The error names the quantity and its value.
-pub fn check_physical(sim: &Simulation, ev: &Evaluation, tables: &Tables) -> Result<(), String> {
+pub fn check_physical(sim: &Simulation, ev: &Evaluation) -> Result<(), String> {
     let x = sim.state();
     if let Some((k, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         return Err(format!("state component {k} = {v} is not finite"));
@@ -53,9 +52,9 @@ pub fn check_physical(sim: &Simulation, ev: &Evaluation, tables: &Tables) -> Res
     if ev.all_below(1e150) {
         return Ok(());
     }
-    for var in tables.vars() {
-        if let Some(v) = variables::read_output(var, ev).filter(|v| !v.is_finite()) {
-            return Err(format!("{} = {v} is not finite", var.name));
+    for var in variables::table() {
+        if let Some(v) = var.read_output(ev).filter(|v| !v.is_finite()) {
+            return Err(format!("{} = {v} is not finite", var.name()));
         }
     }
     Ok(())
@@ -95,21 +94,18 @@ pub struct Core {
     pub stop_time: Option<f64>,
 }
 
+impl Default for Core {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Core {
-    /// As just instantiated (the start values of `tables`).
-    pub fn new(tables: &Tables) -> Self {
-        let stimulation = core::array::from_fn(|i| {
-            tables
-                .lookup(crate::vr::ARM26_VR_STIMULATION + i as u32, Type::Real)
-                .and_then(|v| v.start)
-                .unwrap_or(0.0)
-        });
+    /// As just instantiated (the start values of the table).
+    pub fn new() -> Self {
         Self {
             config: Config::default(),
-            inputs: Inputs {
-                stimulation,
-                ..Default::default()
-            },
+            inputs: variables::start_inputs(),
             sim: None,
             start_time: 0.0,
             stop_time: None,
@@ -171,19 +167,15 @@ pub struct Instance {
     cache: Option<Evaluation>,
     /// Test hook: panic inside fmi2DoStep (set from the environment at instantiation).
     pub panic_in_do_step: bool,
-    /// The variable table, shared with the other live instances; the last instance to be
-    /// freed frees it (nothing of it outlives the library: `variables.rs`).
-    pub tables: Arc<Tables>,
 }
 
 impl Instance {
     /// A new instance.
-    pub fn new(tables: Arc<Tables>, panic_in_do_step: bool) -> Self {
+    pub fn new(panic_in_do_step: bool) -> Self {
         Self {
-            core: Core::new(&tables),
+            core: Core::new(),
             cache: None,
             panic_in_do_step,
-            tables,
         }
     }
 
@@ -212,10 +204,8 @@ impl Instance {
             }
             // the master's tolerance becomes the `tolerance` parameter (which reads back
             // the tolerance in use), clamped into that parameter's declared range
-            let (lo, hi) = self
-                .tables
-                .lookup(ARM26_VR_TOLERANCE, Type::Real)
-                .map_or((t, t), |v| (v.min.unwrap_or(t), v.max.unwrap_or(t)));
+            let (lo, hi) = variables::lookup(ARM26_VR_TOLERANCE, Type::Real)
+                .map_or((t, t), |v| (v.min().unwrap_or(t), v.max().unwrap_or(t)));
             tolerance = t.clamp(lo, hi);
             if tolerance != t {
                 warning = Some(format!(
@@ -241,7 +231,7 @@ impl Instance {
     pub fn exit_initialization(&mut self) -> FmiResult {
         let sim = self.core.ensure_sim()?;
         let ev = sim.evaluate();
-        check_physical(sim, &ev, &self.tables).map_err(|e| {
+        check_physical(sim, &ev).map_err(|e| {
             FmiError::error(format!("the initial state at t = {} s: {e}", sim.time()))
         })?;
         self.cache = Some(ev);
@@ -257,26 +247,25 @@ impl Instance {
         ty: Type,
         value: f64,
     ) -> FmiResult {
-        // `var` borrows `self.tables`: the setters get the fields they change
-        let Some(var) = self.tables.lookup(vr, ty) else {
+        let Some(var) = variables::lookup(vr, ty) else {
             return Err(FmiError::error(format!(
                 "unknown {ty:?} value reference {vr}"
             )));
         };
-        let status = match var.causality {
+        let status = match var.causality() {
             Causality::Parameter
                 if matches!(state, State::Instantiated | State::InitializationMode) =>
             {
-                self.core.set_parameter(var, value)
+                self.core.set_parameter(&var, value)
             }
-            Causality::Input => self.core.set_input(state, var, value, logger),
+            Causality::Input => self.core.set_input(state, &var, value, logger),
             Causality::Parameter => Err(FmiError::error(format!(
                 "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
-                var.name
+                var.name()
             ))),
-            _ => Err(FmiError::error(format!(
-                "{} ({:?}) cannot be set",
-                var.name, var.causality
+            c => Err(FmiError::error(format!(
+                "{} ({c:?}) cannot be set",
+                var.name()
             ))),
         }?;
         self.cache = None;
@@ -300,32 +289,22 @@ impl Core {
         clamp: bool,
     ) -> Result<bool, FmiError> {
         let refused = |e: String| FmiError::error(format!("{e}; not taken"));
-        match var.access {
-            Access::Flag(f) => *f(cfg) = value != 0.0,
-            Access::Input(InputSlot::Stimulation(i)) if clamp && !value.is_nan() => {
+        let stimulation = matches!(var.input(), Some((InputSlot::Stimulation, _)));
+        match var.setting_mut(cfg, inputs) {
+            Some(SettingMut::Flag(b)) => *b = value != 0.0,
+            Some(SettingMut::Real(x)) if stimulation && clamp && !value.is_nan() => {
                 let c = value.clamp(0.0, 1.0);
-                inputs.stimulation[i] = c;
+                *x = c;
                 return Ok(c != value);
             }
-            Access::Config(_) | Access::Mtu(..) | Access::Activation(..) | Access::Input(_) => {
+            Some(SettingMut::Real(x)) => {
                 var.check_range(value).map_err(refused)?;
-                match var.access {
-                    Access::Config(f) => *f(cfg) = value,
-                    Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu) = value,
-                    Access::Activation(i, f) => *f(&mut cfg.params.muscles[i].activation) = value,
-                    Access::Input(slot) => match slot {
-                        InputSlot::Stimulation(i) => inputs.stimulation[i] = value,
-                        InputSlot::ExternalTorque(j) => inputs.external_torque[j] = value,
-                        InputSlot::ExtraDamping(j) => inputs.extra_damping[j] = value,
-                        InputSlot::ExtraInertia(j) => inputs.extra_inertia[j] = value,
-                    },
-                    _ => {}
-                }
+                *x = value;
             }
-            _ => {
+            None => {
                 return Err(FmiError::error(format!(
                     "{} is not a parameter or input",
-                    var.name
+                    var.name()
                 )))
             }
         }
@@ -334,11 +313,11 @@ impl Core {
 
     /// Takes a parameter value (the caller drops the cached evaluation).
     fn set_parameter(&mut self, var: &Variable, value: f64) -> FmiResult {
-        if !matches!(
-            var.access,
-            Access::Config(_) | Access::Mtu(..) | Access::Activation(..) | Access::Flag(_)
-        ) {
-            return Err(FmiError::error(format!("{} is not a parameter", var.name)));
+        if var.causality() != Causality::Parameter {
+            return Err(FmiError::error(format!(
+                "{} is not a parameter",
+                var.name()
+            )));
         }
         let mut cfg = self.config.clone();
         let mut inputs = self.inputs;
@@ -346,7 +325,7 @@ impl Core {
         if let Err(e) = Arm26::new(cfg.params) {
             return Err(FmiError::error(format!(
                 "{} = {value} refused: {e}",
-                var.name
+                var.name()
             )));
         }
         self.config = cfg;
@@ -363,40 +342,34 @@ impl Core {
         value: f64,
         logger: &Logger,
     ) -> FmiResult {
-        let Access::Input(_) = var.access else {
-            return Err(FmiError::error(format!("{} is not an input", var.name)));
+        let Some((slot, i)) = var.input() else {
+            return Err(FmiError::error(format!("{} is not an input", var.name())));
         };
         let mut inputs = self.inputs;
-        let mut cfg = self.config.clone();
         let mut status = FMI2_OK;
-        if Self::write_setting(var, value, &mut cfg, &mut inputs, true)? {
-            let Access::Input(InputSlot::Stimulation(i)) = var.access else {
-                return Err(FmiError::error(format!("{} was clamped", var.name)));
-            };
+        // an input writes `inputs` only: the configuration is passed as it is
+        if Self::write_setting(var, value, &mut self.config, &mut inputs, true)? {
             logger.log(
                 FMI2_WARNING,
                 Category::Warning,
                 &format!(
                     "{} = {value} is outside [0, 1]: clamped to {} (paper eq. 1)",
-                    var.name, inputs.stimulation[i]
+                    var.name(),
+                    slot.values(&inputs)[i]
                 ),
             );
             status = FMI2_WARNING;
         }
-        if let Some(sim) = self
-            .sim
-            .as_mut()
-            .filter(|_| state == State::StepComplete)
-        {
+        if let Some(sim) = self.sim.as_mut().filter(|_| state == State::StepComplete) {
             sim.set_inputs(&inputs)
-                .map_err(|e| FmiError::error(format!("{} = {value} refused: {e}", var.name)))?;
+                .map_err(|e| FmiError::error(format!("{} = {value} refused: {e}", var.name())))?;
         } else {
             let model = Arm26::new(self.config.params)
                 .map_err(|e| FmiError::error(format!("invalid parameters: {e}")))?;
             if !model.inputs_admissible(&inputs) {
                 return Err(FmiError::error(format!(
                     "{} = {value} refused: total inertia must stay positive",
-                    var.name
+                    var.name()
                 )));
             }
             self.sim = None;
@@ -409,33 +382,32 @@ impl Core {
 impl Instance {
     /// fmi2GetReal / fmi2GetBoolean for one variable.
     pub fn get(&mut self, vr: u32, ty: Type) -> Result<f64, FmiError> {
-        let Some(var) = self.tables.lookup(vr, ty) else {
+        let Some(var) = variables::lookup(vr, ty) else {
             return Err(FmiError::error(format!(
                 "unknown {ty:?} value reference {vr}"
             )));
         };
-        match var.causality {
+        match var.causality() {
             Causality::Independent => Ok(self.core.time()),
-            Causality::Parameter | Causality::Input => {
-                let mut cfg = self.core.config.clone();
-                variables::read_setting(var, &mut cfg, &self.core.inputs)
-                    .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name)))
-            }
+            Causality::Parameter | Causality::Input => var
+                .read_setting(&self.core.config, &self.core.inputs)
+                .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name()))),
             Causality::Output => {
                 if self.cache.is_none() {
                     let ev = self.core.ensure_sim()?.evaluate();
                     self.cache = Some(ev);
                 }
                 let v = match &self.cache {
-                    Some(ev) => variables::read_output(var, ev)
-                        .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name)))?,
+                    Some(ev) => var
+                        .read_output(ev)
+                        .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name())))?,
                     None => return Err(FmiError::error("no evaluation")),
                 };
                 // never a non-finite output with fmi2OK (the steps check, this is the net)
                 if !v.is_finite() {
                     return Err(FmiError::error(format!(
                         "{} = {v} at t = {} s is not finite: the state or the inputs are outside the model's range",
-                        var.name,
+                        var.name(),
                         self.core.time()
                     )));
                 }
@@ -474,7 +446,7 @@ impl Instance {
         let cause = match sim.step_to(end) {
             Ok(()) => {
                 let ev = sim.evaluate();
-                match check_physical(sim, &ev, &self.tables) {
+                match check_physical(sim, &ev) {
                     Ok(()) => {
                         self.cache = Some(ev);
                         return Ok(FMI2_OK);

@@ -5,8 +5,9 @@
 //! `binaries/<platform>/Arm26.so` (and that C programs link as `libarm26.so`); it depends
 //! on the model and the export crate only.
 //!
-//! - [`variables`]: the one variable table (value references in [`vr`]), from which
-//!   get/set, [`model_description`], [`documentation`] and the header constants come;
+//! - [`variables`]: the one variable table, static data (value references in [`vr`]),
+//!   from which get/set, [`model_description`], [`documentation`] and the header
+//!   constants come;
 //! - [`instance`]: one instance (configuration, inputs, simulation);
 //! - [`snapshot`]: the payload of a serialized FMU state.
 //!
@@ -23,7 +24,7 @@ pub mod vr;
 
 use fmi2_export::{Context, FmiError, FmiResult, Slave, State};
 use instance::{Core, Instance};
-use variables::{Tables, Type};
+use variables::Type;
 
 pub use model_description::{guid, model_description_xml};
 
@@ -41,15 +42,12 @@ impl Slave for Instance {
     }
 
     fn instantiate(_name: &str, _resources: Option<&str>) -> Result<Self, String> {
-        // the shared tables first, so that the GUID (computed once per load) reuses them
-        let tables = Tables::shared();
         let panic_hook = std::env::var_os("ARM26_FMU_TEST_PANIC").is_some();
-        Ok(Instance::new(tables, panic_hook))
+        Ok(Instance::new(panic_hook))
     }
 
     fn reset(&mut self) {
-        let core = Core::new(&self.tables);
-        self.set_core(core);
+        self.set_core(Core::new());
     }
 
     fn setup_experiment(
@@ -105,11 +103,11 @@ impl Slave for Instance {
     }
 
     fn serialize(saved: &Core, out: &mut Vec<u8>) {
-        snapshot::serialize(saved, &Tables::shared(), out);
+        snapshot::serialize(saved, out);
     }
 
     fn deserialize(&self, payload: &[u8], _state: State) -> Result<Core, FmiError> {
-        snapshot::deserialize(payload, &self.tables)
+        snapshot::deserialize(payload)
     }
 }
 

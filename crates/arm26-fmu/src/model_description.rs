@@ -4,11 +4,8 @@
 
 use crate::variables::{self, Causality, Type, Variable, UNITS};
 use fmi2_export::description::*;
-use fmi2_export::framing::guid_of;
-use fmi2_export::logger::CATEGORIES;
-use std::sync::OnceLock;
 
-/// Descriptions of the log categories ([`CATEGORIES`], in that order).
+/// Descriptions of the log categories (`fmi2_export::logger::CATEGORIES`, in that order).
 const CATEGORY_DESCRIPTIONS: [&str; 4] = [
     "warnings: clamped stimulations and other accepted-but-odd input",
     "errors: refused values, calls in the wrong state, integrator failures",
@@ -16,34 +13,34 @@ const CATEGORY_DESCRIPTIONS: [&str; 4] = [
     "debug: every call with its arguments",
 ];
 
-fn scalar(v: &Variable) -> ScalarVariable {
-    let (causality, variability, initial) = match v.causality {
+fn scalar(v: Variable) -> ScalarVariable {
+    let (causality, variability, initial) = match v.causality() {
         Causality::Parameter => ("parameter", "fixed", Some("exact")),
         Causality::Input => ("input", "continuous", None),
         Causality::Output => ("output", "continuous", None),
         Causality::Independent => ("independent", "continuous", None),
     };
-    let (real, boolean) = match v.ty {
+    let (real, boolean) = match v.ty() {
         Type::Real => (
             Some(RealType {
-                unit: v.unit.map(str::to_owned),
-                min: v.min,
-                max: v.max,
-                start: v.start,
+                unit: v.unit().map(str::to_owned),
+                min: v.min(),
+                max: v.max(),
+                start: v.start(),
             }),
             None,
         ),
         Type::Boolean => (
             None,
             Some(BooleanType {
-                start: v.start.map(|s| s != 0.0),
+                start: v.start().map(|s| s != 0.0),
             }),
         ),
     };
     ScalarVariable {
-        name: v.name.clone(),
+        name: v.name().to_string(),
         value_reference: v.vr,
-        description: v.description.clone(),
+        description: v.description().to_string(),
         causality: causality.into(),
         variability: variability.into(),
         initial: initial.map(str::to_owned),
@@ -52,27 +49,15 @@ fn scalar(v: &Variable) -> ScalarVariable {
     }
 }
 
-/// The description with a given GUID (in-process: through [`variables::table`]).
+/// The description of the variable table with a given GUID.
 pub fn description_with_guid(guid: &str) -> ModelDescription {
-    describe(variables::table(), guid)
-}
-
-/// The description of `table` with a given GUID.
-fn describe(table: &[Variable], guid: &str) -> ModelDescription {
-    let index_of = |vr: u32| {
-        table
-            .iter()
-            .position(|v| v.vr == vr && v.ty == Type::Real)
-            .map(|k| k + 1)
-    };
-    let outputs: Vec<Unknown> = table
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(k, v)| Unknown {
-            index: k + 1,
+    let index_of = |vr: u32| variables::lookup(vr, Type::Real).map(|v| v.position() + 1);
+    let outputs: Vec<Unknown> = variables::table()
+        .filter(|v| v.causality() == Causality::Output)
+        .map(|v| Unknown {
+            index: v.position() + 1,
             dependencies: Some({
-                let mut d: Vec<usize> = v.depends_on.iter().filter_map(|&d| index_of(d)).collect();
+                let mut d: Vec<usize> = v.depends_on().filter_map(index_of).collect();
                 d.sort_unstable();
                 d.iter()
                     .map(|i| i.to_string())
@@ -88,7 +73,6 @@ fn describe(table: &[Variable], guid: &str) -> ModelDescription {
             dependencies: None,
         })
         .collect();
-    let opt = |e: i32| (e != 0).then_some(e);
     ModelDescription {
         fmi_version: "2.0".into(),
         model_name: "Arm26".into(),
@@ -97,48 +81,20 @@ fn describe(table: &[Variable], guid: &str) -> ModelDescription {
         generation_tool: format!("arm26 {}", env!("CARGO_PKG_VERSION")),
         variable_naming_convention: "flat".into(),
         number_of_event_indicators: 0,
-        co_simulation: CoSimulation {
-            model_identifier: crate::MODEL_IDENTIFIER.into(),
-            can_handle_variable_communication_step_size: true,
-            can_get_and_set_fmu_state: true,
-            can_serialize_fmu_state: true,
-            can_not_use_memory_management_functions: true,
-            can_be_instantiated_only_once_per_process: false,
-            provides_directional_derivative: false,
-        },
-        unit_definitions: UnitDefinitions {
-            units: UNITS
-                .iter()
-                .map(|(name, e, f)| Unit {
-                    name: (*name).into(),
-                    base_unit: BaseUnit { kg: opt(e[0]), m: opt(e[1]), s: opt(e[2]), mol: opt(e[3]), rad: opt(e[4]), factor: (*f != 1.0).then_some(*f) },
-                })
-                .collect(),
-        },
-        log_categories: LogCategories { categories: CATEGORIES.iter().zip(CATEGORY_DESCRIPTIONS).map(|(n, d)| LogCategory { name: (*n).into(), description: d.into() }).collect() },
+        co_simulation: CoSimulation::of(crate::MODEL_IDENTIFIER),
+        unit_definitions: UnitDefinitions::of(&UNITS),
+        log_categories: LogCategories::of(CATEGORY_DESCRIPTIONS),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: arm26_model::solver::Control::default().rtol, step_size: 0.001 },
-        model_variables: ModelVariables { variables: table.iter().map(scalar).collect() },
+        model_variables: ModelVariables { variables: variables::table().map(scalar).collect() },
         model_structure: ModelStructure { outputs: Unknowns { unknowns: outputs }, initial_unknowns: Unknowns { unknowns: initial_unknowns } },
     }
 }
 
-/// Characters of a GUID, `{8-4-4-4-12}` hex digits.
-const GUID_LEN: usize = 38;
-
-/// The GUID of this build's interface. fmi2Instantiate checks it, so it is cached as bytes
-/// in the static, not as a `String`: a heap block owned by a static would leak at every
-/// dlclose of the FMU binary. It is computed from the shared tables (freed with the last
-/// instance), not from the pinned [`variables::table`].
+/// The GUID of this build's interface (computed once; see [`GuidCell`] for why it is not
+/// a `String`).
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<[u8; GUID_LEN]> = OnceLock::new();
-    let bytes = GUID.get_or_init(|| {
-        let text = guid_of(&to_xml(&describe(variables::Tables::shared().vars(), "")));
-        // every field is masked to its width: always GUID_LEN ASCII characters
-        let mut g = [0; GUID_LEN];
-        g.copy_from_slice(text.as_bytes());
-        g
-    });
-    std::str::from_utf8(bytes).unwrap_or_default()
+    static GUID: GuidCell = GuidCell::new();
+    GUID.get(|| to_xml(&description_with_guid("")))
 }
 
 /// The complete `modelDescription.xml`.
@@ -147,4 +103,3 @@ pub fn model_description_xml() -> String {
     s.push('\n');
     s
 }
-

@@ -10,28 +10,28 @@
 //! angles; the time between the start and the stop time).
 
 use crate::instance::{check_physical, check_times, Core};
-use crate::variables::{self, Causality, Tables};
-use fmi2_export::FmiError;
+use crate::variables::{self, Causality, Variable};
 use arm26_model::model::{state, Arm26};
 use arm26_model::simulation::SavedState;
 use arm26_model::solver::Stats;
+use fmi2_export::FmiError;
 
 /// Opens every serialized Arm26 FMU state.
 pub const MAGIC: [u8; 8] = *b"ARM26FMS";
 /// Format version of the payload.
-pub const VERSION: u32 = 2;
+pub const VERSION: u32 = 1;
 
 /// Appends the payload of `core` to `p`.
-pub fn serialize(core: &Core, tables: &Tables, p: &mut Vec<u8>) {
+pub fn serialize(core: &Core, p: &mut Vec<u8>) {
     let f = |p: &mut Vec<u8>, v: f64| p.extend_from_slice(&v.to_le_bytes());
     f(p, core.start_time);
     p.push(u8::from(core.stop_time.is_some()));
     f(p, core.stop_time.unwrap_or(0.0));
-    let mut cfg = core.config.clone();
-    for var in settings(tables) {
+    for var in settings() {
         f(
             p,
-            variables::read_setting(var, &mut cfg, &core.inputs).unwrap_or(f64::NAN),
+            var.read_setting(&core.config, &core.inputs)
+                .unwrap_or(f64::NAN),
         );
     }
     match &core.sim {
@@ -58,11 +58,8 @@ pub fn serialize(core: &Core, tables: &Tables, p: &mut Vec<u8>) {
 }
 
 /// Parameters and inputs, the variables a snapshot stores.
-fn settings(tables: &Tables) -> impl Iterator<Item = &variables::Variable> {
-    tables
-        .vars()
-        .iter()
-        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+fn settings() -> impl Iterator<Item = Variable> {
+    variables::table().filter(|v| matches!(v.causality(), Causality::Parameter | Causality::Input))
 }
 
 struct Reader<'a> {
@@ -95,10 +92,10 @@ impl Reader<'_> {
 }
 
 /// Rebuilds a core from a payload; the error says why it is refused.
-pub fn deserialize(payload: &[u8], tables: &Tables) -> Result<Core, FmiError> {
+pub fn deserialize(payload: &[u8]) -> Result<Core, FmiError> {
     let bad = |what: &str| FmiError::error(what.to_owned());
     let mut r = Reader { b: payload, at: 0 };
-    let mut core = Core::new(tables);
+    let mut core = Core::new();
     core.start_time = r.f64()?;
     let has_stop = r.u8()? != 0;
     let stop = r.f64()?;
@@ -106,12 +103,12 @@ pub fn deserialize(payload: &[u8], tables: &Tables) -> Result<Core, FmiError> {
     check_times(core.start_time, core.stop_time).map_err(|e| bad(&e.message))?;
     // every parameter and input through the setters' checks (finite, in its declared
     // range; a stimulation outside [0, 1] refused, not clamped), then the model's
-    for var in settings(tables) {
+    for var in settings() {
         let v = r.f64()?;
         if !v.is_finite() {
-            return Err(bad(&format!("{} = {v}", var.name)));
+            return Err(bad(&format!("{} = {v}", var.name())));
         }
-        Core::write_setting(var, v, &mut core.config, &mut core.inputs, false)
+        Core::write_setting(&var, v, &mut core.config, &mut core.inputs, false)
             .map_err(|e| bad(&e.message))?;
     }
     let model = Arm26::new(core.config.params).map_err(|e| bad(&e.to_string()))?;
@@ -157,7 +154,7 @@ pub fn deserialize(payload: &[u8], tables: &Tables) -> Result<Core, FmiError> {
             )));
         }
         let ev = sim.evaluate();
-        check_physical(&sim, &ev, tables).map_err(|e| bad(&format!("at t = {t} s {e}")))?;
+        check_physical(&sim, &ev).map_err(|e| bad(&format!("at t = {t} s {e}")))?;
         core.sim = Some(sim);
     }
     if r.at != payload.len() {

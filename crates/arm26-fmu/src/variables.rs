@@ -1,24 +1,32 @@
 //! The variable table of `Arm26.fmu`: every variable with its value reference, name,
-//! causality, variability, unit, range, start value and how it is read or written.
+//! causality, type, unit, range, start value and how it is read or written.
 //! fmi2Get*/fmi2Set*, `modelDescription.xml`, the documentation page and the FMU-state
 //! serialization are all derived from it.
 //!
-//! Lifetime: the table is built on the heap (its names are `String`s), and a static that
-//! owned it would leak it at every `dlclose` of the FMU binary (nothing frees a static of
-//! an unloaded library: ≈ 140 KB per load/unload cycle). So the FMU entry points hold it
-//! through [`Tables::shared`]: one `Arc` shared by the live instances, registered in a
-//! `Weak` that gives the same table to every instance built while one lives; the last
-//! `fmi2FreeInstance` drops it and resets the registry, so nothing of it is left when the
-//! host unloads the library. [`table`] (`'static`) is for the in-process users that never
-//! get unloaded (modelDescription.xml, the documentation page, the header, the tests): it
-//! pins the shared table for the rest of the process, so no FMU entry point may call it.
+//! The table is static data: [`GROUPS`] holds rows of `&'static str` field names,
+//! descriptions and units, ranges and typed accessor function pointers (a parameter is read
+//! through `fn(&T) -> &f64` and written through `fn(&mut T) -> &mut f64`, an output is read
+//! from the [`Evaluation`]). A group repeats its rows once per joint, segment or muscle
+//! (and the contact forces per via-ellipse and component) at value references computed
+//! from the [`crate::vr`] constants. Two arrays computed at compile time list the variables
+//! in table order (the order of `ModelVariables`) and index them by (type, value
+//! reference), so [`lookup`] is one load without allocation; a value reference used twice
+//! for one type, or a row outside its block, fails the build. Names and the per-member
+//! descriptions ("Elbow_flexor: optimal CE length") are formatted on demand ([`Name`],
+//! [`Description`]) by the XML, the documentation page and error messages, never by
+//! get/set; start values are read through the getters from `Config::default()` and
+//! [`start_inputs`].
+//!
+//! Why static: nothing on the heap is owned by a static, so nothing is left behind when
+//! the host unloads the FMU binary (dlclose frees no static's heap blocks), and the
+//! instances need no shared, reference-counted copy of the table.
 
 use super::vr::*;
 use arm26_model::model::{
-    ActivationParams, ArmParams, Evaluation, MtuParams, MuscleState, JOINT_NAMES, MUSCLE_NAMES,
-    N_ELLIPSES, N_JOINTS, N_MUSCLES,
+    skeleton::norm, ActivationParams, ArmParams, Evaluation, Inputs, MtuParams, MuscleState,
+    SegmentParams, JOINT_NAMES, MUSCLE_NAMES, N_ELLIPSES, N_JOINTS,
 };
-use std::sync::{Arc, Mutex, OnceLock, PoisonError, Weak};
+use std::fmt;
 
 /// Configuration of an instance: everything a parameter can set.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,6 +52,15 @@ impl Default for Config {
     }
 }
 
+/// The inputs of a new instance (the start values of the inputs): the stimulation of the
+/// reference flexion's hold phase, no external torque, damping or inertia.
+pub fn start_inputs() -> Inputs {
+    Inputs {
+        stimulation: arm26_model::reference::PHASES[0],
+        ..Default::default()
+    }
+}
+
 /// FMI causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -66,120 +83,259 @@ pub enum Type {
     Boolean,
 }
 
-/// Which input slot.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum InputSlot {
-    /// Stimulation of muscle i.
-    Stimulation(usize),
-    /// External torque on joint j.
-    ExternalTorque(usize),
-    /// Extra damping on joint j.
-    ExtraDamping(usize),
-    /// Extra inertia on segment j.
-    ExtraInertia(usize),
+/// The typed accessors of one field of a `T`: read by reference, written through `&mut`.
+pub struct Field<T, V = f64> {
+    /// Reads the field.
+    pub get: fn(&T) -> &V,
+    /// Writes the field.
+    pub set: fn(&mut T) -> &mut V,
 }
 
-/// How a variable is read or written.
+// by hand: derived impls would require `T: Copy`, but function pointers copy anyway
+impl<T, V> Clone for Field<T, V> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T, V> Copy for Field<T, V> {}
+
+/// The [`Field`] at a path below the accessed value (`field!(params.options.gravity)`).
+macro_rules! field {
+    ($($path:tt)+) => {
+        Field {
+            get: |x| &x.$($path)+,
+            set: |x| &mut x.$($path)+,
+        }
+    };
+}
+
+/// Which input array; the variable's member (muscle or joint) indexes it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputSlot {
+    /// Muscle stimulations.
+    Stimulation,
+    /// External torques on the joints.
+    ExternalTorque,
+    /// Extra damping on the joints.
+    ExtraDamping,
+    /// Extra inertia on the segments.
+    ExtraInertia,
+}
+
+impl InputSlot {
+    /// The input array.
+    pub fn values(self, inputs: &Inputs) -> &[f64] {
+        match self {
+            Self::Stimulation => &inputs.stimulation,
+            Self::ExternalTorque => &inputs.external_torque,
+            Self::ExtraDamping => &inputs.extra_damping,
+            Self::ExtraInertia => &inputs.extra_inertia,
+        }
+    }
+
+    /// The input array, to write.
+    pub fn values_mut(self, inputs: &mut Inputs) -> &mut [f64] {
+        match self {
+            Self::Stimulation => &mut inputs.stimulation,
+            Self::ExternalTorque => &mut inputs.external_torque,
+            Self::ExtraDamping => &mut inputs.extra_damping,
+            Self::ExtraInertia => &mut inputs.extra_inertia,
+        }
+    }
+}
+
+/// How the variables of a row are read or written; the member (joint, segment, muscle)
+/// comes from the variable.
 #[derive(Clone, Copy)]
 pub enum Access {
     /// The independent variable.
     Time,
-    /// A Real field of the configuration.
-    Config(fn(&mut Config) -> &mut f64),
-    /// A Real field of one muscle's MTU parameters.
-    Mtu(usize, fn(&mut MtuParams) -> &mut f64),
-    /// A Real field of one muscle's activation parameters.
-    Activation(usize, fn(&mut ActivationParams) -> &mut f64),
     /// A Boolean field of the configuration.
-    Flag(fn(&mut Config) -> &mut bool),
-    /// An input slot.
+    Flag(Field<Config, bool>),
+    /// A Real field of the configuration.
+    Config(Field<Config>),
+    /// A Real field of the member segment's parameters.
+    Segment(Field<SegmentParams>),
+    /// A Real field of the member muscle's MTU parameters.
+    Mtu(Field<MtuParams>),
+    /// A Real field of the member muscle's activation parameters.
+    Activation(Field<ActivationParams>),
+    /// The member's element of an input array.
     Input(InputSlot),
-    /// A joint output.
-    Joint(usize, fn(&Evaluation, usize) -> f64),
+    /// A joint output (evaluation, joint index).
+    Joint(fn(&Evaluation, usize) -> f64),
     /// A muscle output.
-    Muscle(usize, fn(&MuscleState) -> f64),
-    /// A contact-force output: muscle, ellipse, component (0 x, 1 z, 2 magnitude).
-    Contact(usize, usize, usize),
+    Muscle(fn(&MuscleState) -> f64),
+    /// A contact-force output at the variable's via-ellipse: component 0 x, 1 z,
+    /// 2 magnitude.
+    Contact(usize),
 }
 
-/// One scalar variable.
-#[derive(Clone)]
-pub struct Variable {
-    /// Value reference.
+/// Inputs an output depends on directly (declared in ModelStructure).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Feedthrough {
+    /// None: the output depends on the state only.
+    None,
+    /// The six joint inputs (external torque, extra damping and inertia of both joints).
+    JointInputs,
+    /// The stimulation of the variable's muscle.
+    OwnStimulation,
+}
+
+/// One row of the table: a variable, or the variables of a field repeated per member.
+#[derive(Clone, Copy)]
+pub struct Row {
+    /// Value reference: of the variable of member 0 ([`Layout::RowMajor`]), or the offset
+    /// inside a member's block ([`Layout::Blocks`]).
     pub vr: u32,
-    /// Unique name.
-    pub name: String,
-    /// What it is.
-    pub description: String,
-    /// Causality.
-    pub causality: Causality,
-    /// Type.
-    pub ty: Type,
+    /// The name, or the field after `<member>.` (per-ellipse rows: after
+    /// `<member>.ellipse<k>.`).
+    pub field: &'static str,
+    /// What it is (see [`Group::describe`] for the per-member descriptions).
+    pub description: &'static str,
     /// Unit (declared in the XML's UnitDefinitions), if any.
     pub unit: Option<&'static str>,
-    /// Lower bound.
-    pub min: Option<f64>,
-    /// Upper bound.
-    pub max: Option<f64>,
-    /// Start value (parameters and inputs; Booleans as 0/1).
-    pub start: Option<f64>,
-    /// Inputs this output depends on directly (value references).
-    pub depends_on: Vec<u32>,
-    /// Access path.
+    /// Declared range (min, max): every Real parameter and input has one.
+    pub range: Option<(f64, f64)>,
+    /// How the variables are read or written.
     pub access: Access,
+    /// Direct dependencies on inputs (outputs only).
+    pub feedthrough: Feedthrough,
 }
 
-impl Variable {
-    fn new(
-        vr: u32,
-        name: String,
-        description: String,
-        causality: Causality,
-        access: Access,
-    ) -> Self {
+impl Row {
+    /// A row without description (see [`Row::about`]), unit, range or feedthrough.
+    const fn new(vr: u32, field: &'static str, access: Access) -> Self {
         Self {
             vr,
-            name,
-            description,
-            causality,
-            ty: Type::Real,
+            field,
+            description: "",
             unit: None,
-            min: None,
-            max: None,
-            start: None,
-            depends_on: Vec::new(),
+            range: None,
             access,
+            feedthrough: Feedthrough::None,
         }
     }
-    fn unit(mut self, u: &'static str) -> Self {
-        self.unit = Some(u);
-        self
-    }
-    /// Checks `value` against the declared range: finite and within [min, max]. The error
-    /// text names the variable, the value and the range. fmi2SetReal (parameters and the
-    /// joint inputs) and fmi2DeSerializeFMUstate both use it.
-    pub fn check_range(&self, value: f64) -> Result<(), String> {
-        let below = self.min.is_some_and(|lo| value < lo);
-        let above = self.max.is_some_and(|hi| value > hi);
-        if value.is_finite() && !below && !above {
-            return Ok(());
+    const fn about(self, description: &'static str) -> Self {
+        Self {
+            description,
+            ..self
         }
-        if !value.is_finite() {
-            return Err(format!("{} = {value} is not finite", self.name));
-        }
-        let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_owned(), |b| format!("{b:e}"));
-        Err(format!(
-            "{} = {value:e} is outside its declared range [{}, {}]{}",
-            self.name,
-            bound(self.min, "-inf"),
-            bound(self.max, "inf"),
-            self.unit.map(|u| format!(" {u}")).unwrap_or_default()
-        ))
     }
-    fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
-        self.min = min;
-        self.max = max;
-        self
+    const fn unit(self, unit: &'static str) -> Self {
+        Self {
+            unit: Some(unit),
+            ..self
+        }
+    }
+    const fn range(self, range: (f64, f64)) -> Self {
+        Self {
+            range: Some(range),
+            ..self
+        }
+    }
+    const fn feeds(self, feedthrough: Feedthrough) -> Self {
+        Self {
+            feedthrough,
+            ..self
+        }
+    }
+}
+
+/// What a group's rows are repeated for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Members {
+    /// Once; the row's field is the whole name.
+    One,
+    /// Per joint ([`JOINT_NAMES`]).
+    Joints,
+    /// Per segment ([`SEGMENT_NAMES`]; segment j is the one distal to joint j).
+    Segments,
+    /// Per muscle ([`MUSCLE_NAMES`]).
+    Muscles,
+}
+
+/// Names of the segments, upper arm then forearm.
+pub const SEGMENT_NAMES: [&str; N_JOINTS] = ["upper_arm", "forearm"];
+
+impl Members {
+    /// The members' names, in index order.
+    pub const fn names(self) -> &'static [&'static str] {
+        match self {
+            Self::One => &[""],
+            Self::Joints => &JOINT_NAMES,
+            Self::Segments => &SEGMENT_NAMES,
+            Self::Muscles => &MUSCLE_NAMES,
+        }
+    }
+}
+
+/// Where the variables of a group lie, and in which order they are listed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// Row by row, every member of a row in turn: value reference = row's + member index.
+    RowMajor,
+    /// Member by member, each member's rows then its per-ellipse rows: value reference =
+    /// `base + member × stride + row's` (per-ellipse rows: `+ ellipse × number of
+    /// per-ellipse rows` on top).
+    Blocks {
+        /// Block of member 0.
+        base: u32,
+        /// Distance between two members' blocks.
+        stride: u32,
+    },
+}
+
+/// Rows of one causality and type, repeated per member.
+pub struct Group {
+    /// Causality of the variables.
+    pub causality: Causality,
+    /// Type of the variables.
+    pub ty: Type,
+    /// What the rows are repeated for.
+    pub members: Members,
+    /// Value references and order.
+    pub layout: Layout,
+    /// The description of a member's variable: the row's (`None`) or
+    /// `<member><separator><row's>` (`Some(separator)`).
+    pub describe: Option<&'static str>,
+    /// The rows.
+    pub rows: &'static [Row],
+    /// Rows repeated per via-ellipse after `rows` in a member's block (the contact forces,
+    /// one row per component; [`Layout::Blocks`] only).
+    pub per_ellipse: &'static [Row],
+}
+
+impl Group {
+    /// Rows in [`Layout::RowMajor`], described as they are, nothing per ellipse.
+    const fn new(causality: Causality, ty: Type, members: Members, rows: &'static [Row]) -> Self {
+        Self {
+            causality,
+            ty,
+            members,
+            layout: Layout::RowMajor,
+            describe: None,
+            rows,
+            per_ellipse: &[],
+        }
+    }
+    const fn blocks(self, base: u32, stride: u32) -> Self {
+        Self {
+            layout: Layout::Blocks { base, stride },
+            ..self
+        }
+    }
+    const fn describe(self, separator: &'static str) -> Self {
+        Self {
+            describe: Some(separator),
+            ..self
+        }
+    }
+    const fn per_ellipse(self, rows: &'static [Row]) -> Self {
+        Self {
+            per_ellipse: rows,
+            ..self
+        }
     }
 }
 
@@ -203,19 +359,6 @@ pub const UNITS: [(&str, [i32; 5], f64); 15] = [
     ("l/mol", [0, 3, 0, -1, 0], 0.001),
 ];
 
-type MtuField = (
-    &'static str,
-    &'static str,
-    Option<&'static str>,
-    fn(&mut MtuParams) -> &mut f64,
-);
-type ActField = (
-    &'static str,
-    &'static str,
-    Option<&'static str>,
-    fn(&mut ActivationParams) -> &mut f64,
-);
-
 /// 2π [rad]: the range of the angle parameters is ±one turn.
 const TAU: f64 = std::f64::consts::TAU;
 
@@ -234,873 +377,804 @@ const MAX_GRAVITY: f64 = 100.0;
 /// [`crate::instance::MAX_JOINT_SPEED`]).
 const MAX_INITIAL_SPEED: f64 = 100.0;
 
-/// Declared ranges (min, max) of the MTU parameters, in [`MTU_FIELDS`] order: a factor of
-/// ten to a hundred (and more for forces) around the published values, inside the range
-/// where the equations are defined (some limits are exclusive in the model: F_e > 1,
-/// R_SE < 1, L_PEE0 < 1 + delta_W_des, which `Arm26::new` checks on top).
-pub const MTU_RANGES: [(f64, f64); 19] = [
-    (1.0, 1e5),    // F_max [N]
-    (1e-3, 1.0),   // l_CE_opt [m]
-    (1e-2, 10.0),  // delta_W_des
-    (1e-2, 10.0),  // delta_W_asc
-    (0.1, 10.0),   // nu_CE_des
-    (0.1, 10.0),   // nu_CE_asc
-    (1e-3, 10.0),  // A_rel0
-    (1e-3, 100.0), // B_rel0 [1/s]
-    (0.1, 100.0),  // S_e
-    (1.0, 10.0),   // F_e
-    (0.1, 10.0),   // L_PEE0
-    (0.1, 10.0),   // nu_PEE
-    (0.0, 100.0),  // F_PEE_rel
-    (1e-3, 1.0),   // l_SEE0 [m]
-    (1e-4, 1.0),   // delta_U_SEE_nll
-    (1e-4, 1.0),   // delta_U_SEE_l
-    (1e-2, 1e5),   // delta_F_SEE0 [N]
-    (0.0, 10.0),   // D_SE
-    (0.0, 1.0),    // R_SE
+use Access as A;
+use Causality::{Independent, Input, Output, Parameter};
+use Feedthrough::{JointInputs, OwnStimulation};
+
+/// The muscle outputs of a muscle's block, at the `ARM26_MUSCLE_*` offsets.
+#[rustfmt::skip]
+const MUSCLE_OUTPUTS: &[Row] = &[
+    Row::new(ARM26_MUSCLE_U_SEEN, "u_seen", A::Muscle(|m| m.stimulation)).feeds(OwnStimulation)
+        .about("stimulation after clamping to [0, 1] (paper eq. 1)"),
+    Row::new(ARM26_MUSCLE_GAMMA, "gamma", A::Muscle(|m| m.gamma))
+        .about("Hatze gamma (relative free Ca2+ concentration)"),
+    Row::new(ARM26_MUSCLE_ACTIVATION, "activation", A::Muscle(|m| m.activation))
+        .about("activity q that drives the CE"),
+    Row::new(ARM26_MUSCLE_L_CE, "l_CE", A::Muscle(|m| m.l_ce)).unit("m")
+        .about("contractile element length"),
+    Row::new(ARM26_MUSCLE_V_CE, "v_CE", A::Muscle(|m| m.forces.v_ce)).unit("m/s")
+        .about("contractile element velocity (negative: shortening)"),
+    Row::new(ARM26_MUSCLE_L_MTU, "l_MTU", A::Muscle(|m| m.l_mtu)).unit("m")
+        .about("muscle-tendon unit length along the via-ellipse path"),
+    Row::new(ARM26_MUSCLE_V_MTU, "v_MTU", A::Muscle(|m| m.v_mtu)).unit("m/s")
+        .about("muscle-tendon unit lengthening velocity"),
+    Row::new(ARM26_MUSCLE_F_MTU, "F_MTU", A::Muscle(|m| m.forces.f_mtu)).unit("N")
+        .about("muscle-tendon unit force"),
+    Row::new(ARM26_MUSCLE_F_CE, "F_CE", A::Muscle(|m| m.forces.f_ce)).unit("N")
+        .about("contractile element force"),
+    Row::new(ARM26_MUSCLE_F_PEE, "F_PEE", A::Muscle(|m| m.forces.f_pee)).unit("N")
+        .about("parallel elastic element force"),
+    Row::new(ARM26_MUSCLE_F_SEE, "F_SEE", A::Muscle(|m| m.forces.f_see)).unit("N")
+        .about("serial elastic element force"),
+    Row::new(ARM26_MUSCLE_F_SDE, "F_SDE", A::Muscle(|m| m.forces.f_sde)).unit("N")
+        .about("serial damping element force"),
+    Row::new(ARM26_MUSCLE_F_ISOM, "F_isom", A::Muscle(|m| m.forces.f_isom))
+        .about("isometric force-length factor"),
+    Row::new(ARM26_MUSCLE_MOMENT_ARM_SHOULDER, "moment_arm_shoulder",
+             A::Muscle(|m| m.moment_arm[0]))
+        .unit("m").about("moment arm about the shoulder, positive = anteverting"),
+    Row::new(ARM26_MUSCLE_MOMENT_ARM_ELBOW, "moment_arm_elbow", A::Muscle(|m| m.moment_arm[1]))
+        .unit("m").about("moment arm about the elbow, positive = flexing"),
 ];
 
-/// Declared ranges (min, max) of the activation parameters, in [`ACTIVATION_FIELDS`]
-/// order (Hatze: m 3.67–11.25 1/s; Kistemaker 2006: c 1.37e-4 mol/l, eta 5.27e4 l/mol,
-/// k 2.9, q0 0.005, nu 3); k > 1 and q0 < 1 are checked by `Arm26::new` on top.
-pub const ACTIVATION_RANGES: [(f64, f64); 6] = [
-    (0.1, 100.0), // hatze_m [1/s]
-    (1e-7, 1e-2), // hatze_c [mol/l]
-    (1e2, 1e7),   // hatze_eta [l/mol]
-    (1.0, 10.0),  // hatze_k
-    (1e-4, 0.5),  // q0
-    (0.1, 10.0),  // hatze_nu
+/// The contact force at one via-ellipse, per component (the description is the
+/// component's; see [`Description`]).
+#[rustfmt::skip]
+const CONTACT_FORCES: &[Row] = &[
+    Row::new(ARM26_MUSCLE_CONTACT_FORCE, "contact_force_x", A::Contact(0)).unit("N")
+        .about("world x component"),
+    Row::new(ARM26_MUSCLE_CONTACT_FORCE + 1, "contact_force_z", A::Contact(1)).unit("N")
+        .about("world z component"),
+    Row::new(ARM26_MUSCLE_CONTACT_FORCE + 2, "contact_force", A::Contact(2)).unit("N")
+        .about("magnitude"),
 ];
 
-/// MTU parameter fields, in value-reference order.
-pub const MTU_FIELDS: [MtuField; 19] = [
-    ("F_max", "maximum isometric CE force", Some("N"), |p| {
-        &mut p.f_max
-    }),
-    ("l_CE_opt", "optimal CE length", Some("m"), |p| {
-        &mut p.l_ce_opt
-    }),
-    (
-        "delta_W_des",
-        "width of the descending force-length limb",
-        None,
-        |p| &mut p.delta_w_des,
-    ),
-    (
-        "delta_W_asc",
-        "width of the ascending force-length limb",
-        None,
-        |p| &mut p.delta_w_asc,
-    ),
-    ("nu_CE_des", "exponent of the descending limb", None, |p| {
-        &mut p.nu_ce_des
-    }),
-    ("nu_CE_asc", "exponent of the ascending limb", None, |p| {
-        &mut p.nu_ce_asc
-    }),
-    ("A_rel0", "Hill constant A_rel,0", None, |p| &mut p.a_rel0),
-    ("B_rel0", "Hill constant B_rel,0", Some("1/s"), |p| {
-        &mut p.b_rel0
-    }),
-    (
-        "S_e",
-        "eccentric/concentric slope ratio at v = 0",
-        None,
-        |p| &mut p.s_e,
-    ),
-    ("F_e", "eccentric force asymptote factor", None, |p| {
-        &mut p.f_e
-    }),
-    (
-        "L_PEE0",
-        "PEE rest length relative to l_CE_opt",
-        None,
-        |p| &mut p.l_pee0_rel,
-    ),
-    ("nu_PEE", "PEE exponent", None, |p| &mut p.nu_pee),
-    (
-        "F_PEE_rel",
-        "PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max",
-        None,
-        |p| &mut p.f_pee,
-    ),
-    ("l_SEE0", "SEE rest length", Some("m"), |p| &mut p.l_see0),
-    (
-        "delta_U_SEE_nll",
-        "relative SEE stretch at the end of the toe region",
-        None,
-        |p| &mut p.delta_u_see_nll,
-    ),
-    (
-        "delta_U_SEE_l",
-        "relative SEE stretch of the linear region",
-        None,
-        |p| &mut p.delta_u_see_l,
-    ),
-    (
-        "delta_F_SEE0",
-        "SEE force at the end of the toe region",
-        Some("N"),
-        |p| &mut p.delta_f_see0,
-    ),
-    ("D_SE", "SDE damping scale", None, |p| &mut p.d_se),
-    ("R_SE", "SDE offset", None, |p| &mut p.r_se),
+/// The parameters of a muscle's block: the MTU fields from offset 0, the activation fields
+/// from `ARM26_MUSCLE_ACTIVATION_PARAMS`.
+///
+/// MTU ranges: a factor of ten to a hundred (and more for forces) around the published
+/// values, inside the range where the equations are defined (some limits are exclusive in
+/// the model: F_e > 1, R_SE < 1, L_PEE0 < 1 + delta_W_des, which `Arm26::new` checks on
+/// top). Activation ranges (Hatze: m 3.67–11.25 1/s; Kistemaker 2006: c 1.37e-4 mol/l,
+/// eta 5.27e4 l/mol, k 2.9, q0 0.005, nu 3); k > 1 and q0 < 1 are checked by `Arm26::new`
+/// on top.
+#[rustfmt::skip]
+const MUSCLE_PARAMS: &[Row] = &[
+    Row::new(0, "F_max", A::Mtu(field!(f_max))).unit("N").range((1.0, 1e5))
+        .about("maximum isometric CE force"),
+    Row::new(1, "l_CE_opt", A::Mtu(field!(l_ce_opt))).unit("m").range((1e-3, 1.0))
+        .about("optimal CE length"),
+    Row::new(2, "delta_W_des", A::Mtu(field!(delta_w_des))).range((1e-2, 10.0))
+        .about("width of the descending force-length limb"),
+    Row::new(3, "delta_W_asc", A::Mtu(field!(delta_w_asc))).range((1e-2, 10.0))
+        .about("width of the ascending force-length limb"),
+    Row::new(4, "nu_CE_des", A::Mtu(field!(nu_ce_des))).range((0.1, 10.0))
+        .about("exponent of the descending limb"),
+    Row::new(5, "nu_CE_asc", A::Mtu(field!(nu_ce_asc))).range((0.1, 10.0))
+        .about("exponent of the ascending limb"),
+    Row::new(6, "A_rel0", A::Mtu(field!(a_rel0))).range((1e-3, 10.0))
+        .about("Hill constant A_rel,0"),
+    Row::new(7, "B_rel0", A::Mtu(field!(b_rel0))).unit("1/s").range((1e-3, 100.0))
+        .about("Hill constant B_rel,0"),
+    Row::new(8, "S_e", A::Mtu(field!(s_e))).range((0.1, 100.0))
+        .about("eccentric/concentric slope ratio at v = 0"),
+    Row::new(9, "F_e", A::Mtu(field!(f_e))).range((1.0, 10.0))
+        .about("eccentric force asymptote factor"),
+    Row::new(10, "L_PEE0", A::Mtu(field!(l_pee0_rel))).range((0.1, 10.0))
+        .about("PEE rest length relative to l_CE_opt"),
+    Row::new(11, "nu_PEE", A::Mtu(field!(nu_pee))).range((0.1, 10.0))
+        .about("PEE exponent"),
+    Row::new(12, "F_PEE_rel", A::Mtu(field!(f_pee))).range((0.0, 100.0))
+        .about("PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max"),
+    Row::new(13, "l_SEE0", A::Mtu(field!(l_see0))).unit("m").range((1e-3, 1.0))
+        .about("SEE rest length"),
+    Row::new(14, "delta_U_SEE_nll", A::Mtu(field!(delta_u_see_nll))).range((1e-4, 1.0))
+        .about("relative SEE stretch at the end of the toe region"),
+    Row::new(15, "delta_U_SEE_l", A::Mtu(field!(delta_u_see_l))).range((1e-4, 1.0))
+        .about("relative SEE stretch of the linear region"),
+    Row::new(16, "delta_F_SEE0", A::Mtu(field!(delta_f_see0))).unit("N").range((1e-2, 1e5))
+        .about("SEE force at the end of the toe region"),
+    Row::new(17, "D_SE", A::Mtu(field!(d_se))).range((0.0, 10.0))
+        .about("SDE damping scale"),
+    Row::new(18, "R_SE", A::Mtu(field!(r_se))).range((0.0, 1.0))
+        .about("SDE offset"),
+    Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS, "hatze_m", A::Activation(field!(m)))
+        .unit("1/s").range((0.1, 100.0)).about("Hatze rate constant m"),
+    Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 1, "hatze_c", A::Activation(field!(c)))
+        .unit("mol/l").range((1e-7, 1e-2)).about("Hatze constant c"),
+    Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 2, "hatze_eta", A::Activation(field!(eta)))
+        .unit("l/mol").range((1e2, 1e7)).about("Hatze constant eta"),
+    Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 3, "hatze_k", A::Activation(field!(k)))
+        .range((1.0, 10.0)).about("Hatze length constant k"),
+    Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 4, "q0", A::Activation(field!(q0)))
+        .range((1e-4, 0.5)).about("minimum activity q0"),
+    Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 5, "hatze_nu", A::Activation(field!(nu)))
+        .range((0.1, 10.0)).about("Hatze exponent nu"),
 ];
 
-/// Activation parameter fields, in value-reference order.
-pub const ACTIVATION_FIELDS: [ActField; 6] = [
-    ("hatze_m", "Hatze rate constant m", Some("1/s"), |p| {
-        &mut p.m
-    }),
-    ("hatze_c", "Hatze constant c", Some("mol/l"), |p| &mut p.c),
-    ("hatze_eta", "Hatze constant eta", Some("l/mol"), |p| {
-        &mut p.eta
-    }),
-    ("hatze_k", "Hatze length constant k", None, |p| &mut p.k),
-    ("q0", "minimum activity q0", None, |p| &mut p.q0),
-    ("hatze_nu", "Hatze exponent nu", None, |p| &mut p.nu),
+/// The table, in the order of `ModelVariables`.
+#[rustfmt::skip]
+const TABLE: [Group; 9] = [
+    Group::new(Independent, Type::Real, Members::One, &[
+        Row::new(ARM26_VR_TIME, "time", A::Time).unit("s").about("simulation time"),
+    ]),
+    Group::new(Input, Type::Real, Members::Muscles, &[
+        Row::new(ARM26_VR_STIMULATION, "u", A::Input(InputSlot::Stimulation)).range((0.0, 1.0))
+            .about("neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)"),
+    ]),
+    Group::new(Input, Type::Real, Members::Joints, &[
+        Row::new(ARM26_VR_EXTERNAL_TORQUE, "external_torque", A::Input(InputSlot::ExternalTorque))
+            .unit("N.m").range(INPUT_RANGES[0])
+            .about("external torque on the joint (perturbation, exoskeleton), flexion positive"),
+        Row::new(ARM26_VR_EXTRA_DAMPING, "extra_damping", A::Input(InputSlot::ExtraDamping))
+            .unit("N.m.s/rad").range(INPUT_RANGES[1])
+            .about("extra viscous damping on the joint, torque -b*velocity"),
+        Row::new(ARM26_VR_EXTRA_INERTIA, "extra_inertia", A::Input(InputSlot::ExtraInertia))
+            .unit("kg.m2").range(INPUT_RANGES[2])
+            .about("extra rotational inertia carried by the distal segment (total must stay positive)"),
+    ]),
+    // accelerations and constraint forces feed the joint inputs straight through
+    Group::new(Output, Type::Real, Members::Joints, &[
+        Row::new(ARM26_VR_ANGLE, "angle", A::Joint(|e, j| e.angle[j])).unit("rad")
+            .about("joint angle, flexion (anteversion) positive"),
+        Row::new(ARM26_VR_VELOCITY, "velocity", A::Joint(|e, j| e.velocity[j])).unit("rad/s")
+            .about("joint angular velocity"),
+        Row::new(ARM26_VR_ACCELERATION, "acceleration", A::Joint(|e, j| e.acceleration[j]))
+            .unit("rad/s2").feeds(JointInputs).about("joint angular acceleration"),
+        Row::new(ARM26_VR_MUSCLE_TORQUE, "muscle_torque", A::Joint(|e, j| e.muscle_torque[j]))
+            .unit("N.m").about("net torque of all muscles on the joint, flexion positive"),
+        Row::new(ARM26_VR_CONSTRAINT_FORCE_X, "constraint_force_x",
+                 A::Joint(|e, j| e.constraint_force[j][0]))
+            .unit("N").feeds(JointInputs)
+            .about("joint constraint force on the distal segment, world x (anterior)"),
+        Row::new(ARM26_VR_CONSTRAINT_FORCE_Z, "constraint_force_z",
+                 A::Joint(|e, j| e.constraint_force[j][1]))
+            .unit("N").feeds(JointInputs)
+            .about("joint constraint force on the distal segment, world z (superior)"),
+        Row::new(ARM26_VR_CONSTRAINT_FORCE, "constraint_force",
+                 A::Joint(|e, j| norm(e.constraint_force[j])))
+            .unit("N").feeds(JointInputs).about("magnitude of the joint constraint force"),
+    ]),
+    Group::new(Output, Type::Real, Members::Muscles, MUSCLE_OUTPUTS)
+        .blocks(ARM26_VR_MUSCLE_OUTPUTS, ARM26_VR_MUSCLE_STRIDE)
+        .per_ellipse(CONTACT_FORCES),
+    Group::new(Parameter, Type::Boolean, Members::One, &[
+        Row::new(ARM26_VR_SHOULDER_LOCKED, "shoulder.locked",
+                 A::Flag(field!(params.options.shoulder_locked)))
+            .about("lock the shoulder at shoulder.locked_angle (the paper's experiments)"),
+        Row::new(ARM26_VR_GRAVITY_ON, "gravity", A::Flag(field!(params.options.gravity)))
+            .about("apply gravity along -z (false: horizontal plane)"),
+        Row::new(ARM26_VR_MUSCLES_ACTIVE, "muscles_active", A::Flag(field!(params.options.muscles)))
+            .about("muscles produce force (false: the torque-driven comparison model)"),
+    ]),
+    Group::new(Parameter, Type::Real, Members::One, &[
+        Row::new(ARM26_VR_SHOULDER_LOCKED_ANGLE, "shoulder.locked_angle",
+                 A::Config(field!(params.options.shoulder_angle)))
+            .unit("rad").range((-TAU, TAU))
+            .about("shoulder anteversion angle when locked (paper: 30 deg)"),
+        Row::new(ARM26_VR_TOLERANCE, "tolerance", A::Config(field!(tolerance))).range((1e-12, 1e-2))
+            .about("relative tolerance of the integrator (absolute: 1e-3 of it); reads back the tolerance in use: fmi2SetupExperiment's, clamped into this range with a warning, unless set later"),
+        Row::new(ARM26_VR_GRAVITY_ACCELERATION, "gravity_acceleration",
+                 A::Config(field!(params.skeleton.gravity)))
+            .unit("m/s2").range((0.0, MAX_GRAVITY)).about("gravitational acceleration"),
+        Row::new(ARM26_VR_INITIAL_ANGLE + ARM26_JOINT_SHOULDER, "shoulder.initial_angle",
+                 A::Config(field!(initial_angles[0])))
+            .unit("rad").range((-TAU, TAU)).about("initial shoulder angle (ignored when locked)"),
+        Row::new(ARM26_VR_INITIAL_ANGLE + ARM26_JOINT_ELBOW, "elbow.initial_angle",
+                 A::Config(field!(initial_angles[1])))
+            .unit("rad").range((-TAU, TAU)).about("initial elbow flexion angle"),
+        Row::new(ARM26_VR_INITIAL_VELOCITY + ARM26_JOINT_SHOULDER, "shoulder.initial_velocity",
+                 A::Config(field!(initial_velocities[0])))
+            .unit("rad/s").range((-MAX_INITIAL_SPEED, MAX_INITIAL_SPEED))
+            .about("initial shoulder velocity (ignored when locked)"),
+        Row::new(ARM26_VR_INITIAL_VELOCITY + ARM26_JOINT_ELBOW, "elbow.initial_velocity",
+                 A::Config(field!(initial_velocities[1])))
+            .unit("rad/s").range((-MAX_INITIAL_SPEED, MAX_INITIAL_SPEED))
+            .about("initial elbow velocity"),
+        Row::new(ARM26_VR_JOINT_DAMPING + ARM26_JOINT_SHOULDER, "shoulder.damping",
+                 A::Config(field!(params.skeleton.joint_damping[0])))
+            .unit("N.m.s/rad").range(INPUT_RANGES[1]).about("passive viscous shoulder damping"),
+        Row::new(ARM26_VR_JOINT_DAMPING + ARM26_JOINT_ELBOW, "elbow.damping",
+                 A::Config(field!(params.skeleton.joint_damping[1])))
+            .unit("N.m.s/rad").range(INPUT_RANGES[1])
+            .about("passive viscous elbow damping (e.g. the exoskeleton's)"),
+        Row::new(ARM26_VR_ADDED_INERTIA + ARM26_JOINT_SHOULDER, "upper_arm.added_inertia",
+                 A::Config(field!(params.skeleton.added_inertia[0])))
+            .unit("kg.m2").range(INPUT_RANGES[2])
+            .about("rotational inertia added to the upper arm (exoskeleton)"),
+        Row::new(ARM26_VR_ADDED_INERTIA + ARM26_JOINT_ELBOW, "forearm.added_inertia",
+                 A::Config(field!(params.skeleton.added_inertia[1])))
+            .unit("kg.m2").range(INPUT_RANGES[2])
+            .about("rotational inertia added to the forearm (exoskeleton, Bhanpuri 2014)"),
+    ]),
+    // segment blocks: + 0 mass, 1 CoM distance, 2 length, 3 inertia (vr.rs)
+    Group::new(Parameter, Type::Real, Members::Segments, &[
+        Row::new(0, "mass", A::Segment(field!(mass))).unit("kg").range((0.0, 100.0)).about("mass"),
+        Row::new(1, "com", A::Segment(field!(com))).unit("m").range((0.0, 2.0))
+            .about("distance of the CoM from the proximal joint"),
+        Row::new(2, "length", A::Segment(field!(length))).unit("m").range((0.0, 2.0))
+            .about("joint-to-joint length (forearm: to the wrist)"),
+        Row::new(3, "inertia", A::Segment(field!(inertia))).unit("kg.m2").range((1e-6, 10.0))
+            .about("moment of inertia about the CoM"),
+    ])
+    .blocks(ARM26_VR_UPPER_ARM, ARM26_VR_FOREARM - ARM26_VR_UPPER_ARM)
+    .describe(" "),
+    Group::new(Parameter, Type::Real, Members::Muscles, MUSCLE_PARAMS)
+        .blocks(ARM26_VR_MUSCLE_PARAMS, ARM26_VR_MUSCLE_STRIDE)
+        .describe(": "),
 ];
 
-type JointOut = (
-    u32,
-    &'static str,
-    &'static str,
-    &'static str,
-    fn(&Evaluation, usize) -> f64,
-);
-const JOINT_OUTPUTS: [JointOut; 7] = [
-    (
-        ARM26_VR_ANGLE,
-        "angle",
-        "joint angle, flexion (anteversion) positive",
-        "rad",
-        |e, j| e.angle[j],
-    ),
-    (
-        ARM26_VR_VELOCITY,
-        "velocity",
-        "joint angular velocity",
-        "rad/s",
-        |e, j| e.velocity[j],
-    ),
-    (
-        ARM26_VR_ACCELERATION,
-        "acceleration",
-        "joint angular acceleration",
-        "rad/s2",
-        |e, j| e.acceleration[j],
-    ),
-    (
-        ARM26_VR_MUSCLE_TORQUE,
-        "muscle_torque",
-        "net torque of all muscles on the joint, flexion positive",
-        "N.m",
-        |e, j| e.muscle_torque[j],
-    ),
-    (
-        ARM26_VR_CONSTRAINT_FORCE_X,
-        "constraint_force_x",
-        "joint constraint force on the distal segment, world x (anterior)",
-        "N",
-        |e, j| e.constraint_force[j][0],
-    ),
-    (
-        ARM26_VR_CONSTRAINT_FORCE_Z,
-        "constraint_force_z",
-        "joint constraint force on the distal segment, world z (superior)",
-        "N",
-        |e, j| e.constraint_force[j][1],
-    ),
-    (
-        ARM26_VR_CONSTRAINT_FORCE,
-        "constraint_force",
-        "magnitude of the joint constraint force",
-        "N",
-        |e, j| arm26_model::model::skeleton::norm(e.constraint_force[j]),
-    ),
-];
+/// The table: groups of rows, in the order of `ModelVariables`.
+pub static GROUPS: [Group; TABLE.len()] = TABLE;
 
-type MuscleOut = (
-    u32,
-    &'static str,
-    &'static str,
-    Option<&'static str>,
-    fn(&MuscleState) -> f64,
-);
-const MUSCLE_OUTPUTS: [MuscleOut; 15] = [
-    (
-        ARM26_MUSCLE_U_SEEN,
-        "u_seen",
-        "stimulation after clamping to [0, 1] (paper eq. 1)",
-        None,
-        |m| m.stimulation,
-    ),
-    (
-        ARM26_MUSCLE_GAMMA,
-        "gamma",
-        "Hatze gamma (relative free Ca2+ concentration)",
-        None,
-        |m| m.gamma,
-    ),
-    (
-        ARM26_MUSCLE_ACTIVATION,
-        "activation",
-        "activity q that drives the CE",
-        None,
-        |m| m.activation,
-    ),
-    (
-        ARM26_MUSCLE_L_CE,
-        "l_CE",
-        "contractile element length",
-        Some("m"),
-        |m| m.l_ce,
-    ),
-    (
-        ARM26_MUSCLE_V_CE,
-        "v_CE",
-        "contractile element velocity (negative: shortening)",
-        Some("m/s"),
-        |m| m.forces.v_ce,
-    ),
-    (
-        ARM26_MUSCLE_L_MTU,
-        "l_MTU",
-        "muscle-tendon unit length along the via-ellipse path",
-        Some("m"),
-        |m| m.l_mtu,
-    ),
-    (
-        ARM26_MUSCLE_V_MTU,
-        "v_MTU",
-        "muscle-tendon unit lengthening velocity",
-        Some("m/s"),
-        |m| m.v_mtu,
-    ),
-    (
-        ARM26_MUSCLE_F_MTU,
-        "F_MTU",
-        "muscle-tendon unit force",
-        Some("N"),
-        |m| m.forces.f_mtu,
-    ),
-    (
-        ARM26_MUSCLE_F_CE,
-        "F_CE",
-        "contractile element force",
-        Some("N"),
-        |m| m.forces.f_ce,
-    ),
-    (
-        ARM26_MUSCLE_F_PEE,
-        "F_PEE",
-        "parallel elastic element force",
-        Some("N"),
-        |m| m.forces.f_pee,
-    ),
-    (
-        ARM26_MUSCLE_F_SEE,
-        "F_SEE",
-        "serial elastic element force",
-        Some("N"),
-        |m| m.forces.f_see,
-    ),
-    (
-        ARM26_MUSCLE_F_SDE,
-        "F_SDE",
-        "serial damping element force",
-        Some("N"),
-        |m| m.forces.f_sde,
-    ),
-    (
-        ARM26_MUSCLE_F_ISOM,
-        "F_isom",
-        "isometric force-length factor",
-        None,
-        |m| m.forces.f_isom,
-    ),
-    (
-        ARM26_MUSCLE_MOMENT_ARM_SHOULDER,
-        "moment_arm_shoulder",
-        "moment arm about the shoulder, positive = anteverting",
-        Some("m"),
-        |m| m.moment_arm[0],
-    ),
-    (
-        ARM26_MUSCLE_MOMENT_ARM_ELBOW,
-        "moment_arm_elbow",
-        "moment arm about the elbow, positive = flexing",
-        Some("m"),
-        |m| m.moment_arm[1],
-    ),
-];
+/// One variable of the table: where its row and member are.
+#[derive(Clone, Copy)]
+struct Slot {
+    vr: u32,
+    group: u8,
+    row: u8,
+    member: u8,
+    /// The via-ellipse, 1-based (0: a row of [`Group::rows`], else one of
+    /// [`Group::per_ellipse`]).
+    ellipse: u8,
+}
 
-/// Accessor of a Real configuration field.
-type RealField = fn(&mut Config) -> &mut f64;
-/// Accessor of a Boolean configuration field.
-type FlagField = fn(&mut Config) -> &mut bool;
+/// Number of variables.
+pub const N_VARIABLES: usize = count();
 
-fn build() -> Vec<Variable> {
-    use Causality::*;
-    let mut v = Vec::new();
-    let mut time = Variable::new(
-        ARM26_VR_TIME,
-        "time".into(),
-        "simulation time".into(),
-        Independent,
-        Access::Time,
-    );
-    time.unit = Some("s");
-    v.push(time);
-    let defaults = Config::default();
-    let joint_inputs = [
-        (
-            ARM26_VR_EXTERNAL_TORQUE,
-            "external_torque",
-            "external torque on the joint (perturbation, exoskeleton), flexion positive",
-            "N.m",
-            INPUT_RANGES[0],
-        ),
-        (
-            ARM26_VR_EXTRA_DAMPING,
-            "extra_damping",
-            "extra viscous damping on the joint, torque -b*velocity",
-            "N.m.s/rad",
-            INPUT_RANGES[1],
-        ),
-        (
-            ARM26_VR_EXTRA_INERTIA,
-            "extra_inertia",
-            "extra rotational inertia carried by the distal segment (total must stay positive)",
-            "kg.m2",
-            INPUT_RANGES[2],
-        ),
-    ];
-    // inputs
-    for (i, m) in MUSCLE_NAMES.iter().enumerate() {
-        let mut x = Variable::new(
-            ARM26_VR_STIMULATION + i as u32,
-            format!("{m}.u"),
-            "neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)"
-                .into(),
-            Input,
-            Access::Input(InputSlot::Stimulation(i)),
-        )
-        .range(Some(0.0), Some(1.0));
-        x.start = Some(arm26_model::reference::PHASES[0][i]);
-        v.push(x);
+const fn count() -> usize {
+    let mut n = 0;
+    let mut g = 0;
+    while g < TABLE.len() {
+        let group = &TABLE[g];
+        n +=
+            group.members.names().len() * (group.rows.len() + N_ELLIPSES * group.per_ellipse.len());
+        g += 1;
     }
-    for (base, field, desc, unit, (lo, hi)) in joint_inputs {
-        for (j, joint) in JOINT_NAMES.iter().enumerate() {
-            let slot = match field {
-                "external_torque" => InputSlot::ExternalTorque(j),
-                "extra_damping" => InputSlot::ExtraDamping(j),
-                _ => InputSlot::ExtraInertia(j),
-            };
-            let mut x = Variable::new(
-                base + j as u32,
-                format!("{joint}.{field}"),
-                desc.into(),
-                Input,
-                Access::Input(slot),
-            )
-            .unit(unit)
-            .range(Some(lo), Some(hi));
-            x.start = Some(0.0);
-            v.push(x);
-        }
+    n
+}
+
+const fn slot(vr: u32, group: usize, row: usize, member: usize, ellipse: usize) -> Slot {
+    Slot {
+        vr,
+        group: group as u8,
+        row: row as u8,
+        member: member as u8,
+        ellipse: ellipse as u8,
     }
-    let direct: Vec<u32> = (0..N_JOINTS as u32)
-        .flat_map(|j| {
-            [
-                ARM26_VR_EXTERNAL_TORQUE + j,
-                ARM26_VR_EXTRA_DAMPING + j,
-                ARM26_VR_EXTRA_INERTIA + j,
-            ]
-        })
-        .collect();
-    // joint outputs
-    for (base, field, desc, unit, f) in JOINT_OUTPUTS {
-        for (j, joint) in JOINT_NAMES.iter().enumerate() {
-            let mut x = Variable::new(
-                base + j as u32,
-                format!("{joint}.{field}"),
-                desc.into(),
-                Output,
-                Access::Joint(j, f),
-            )
-            .unit(unit);
-            // accelerations and constraint forces feed the joint inputs straight through
-            if matches!(
-                base,
-                ARM26_VR_ACCELERATION
-                    | ARM26_VR_CONSTRAINT_FORCE_X
-                    | ARM26_VR_CONSTRAINT_FORCE_Z
-                    | ARM26_VR_CONSTRAINT_FORCE
-            ) {
-                x.depends_on = direct.clone();
+}
+
+/// The variables in table order (computed at compile time; checks the layouts).
+const fn order() -> [Slot; N_VARIABLES] {
+    let mut out = [slot(0, 0, 0, 0, 0); N_VARIABLES];
+    let mut n = 0;
+    let mut g = 0;
+    while g < TABLE.len() {
+        let group = &TABLE[g];
+        let (rows, per_ellipse) = (group.rows, group.per_ellipse);
+        let members = group.members.names().len();
+        assert!(rows.len() <= 255 && per_ellipse.len() <= 255 && members <= 255);
+        match group.layout {
+            Layout::RowMajor => {
+                assert!(per_ellipse.is_empty(), "per-ellipse rows need blocks");
+                let mut r = 0;
+                while r < rows.len() {
+                    let mut m = 0;
+                    while m < members {
+                        assert!(!rows[r].description.is_empty(), "a row without description");
+                        out[n] = slot(rows[r].vr + m as u32, g, r, m, 0);
+                        n += 1;
+                        m += 1;
+                    }
+                    r += 1;
+                }
             }
-            v.push(x);
-        }
-    }
-    // muscle outputs
-    for (i, m) in MUSCLE_NAMES.iter().enumerate() {
-        let block = ARM26_VR_MUSCLE_OUTPUTS + i as u32 * ARM26_VR_MUSCLE_STRIDE;
-        for (off, field, desc, unit, f) in MUSCLE_OUTPUTS {
-            let mut x = Variable::new(
-                block + off,
-                format!("{m}.{field}"),
-                desc.into(),
-                Output,
-                Access::Muscle(i, f),
-            );
-            x.unit = unit;
-            if off == ARM26_MUSCLE_U_SEEN {
-                x.depends_on = vec![ARM26_VR_STIMULATION + i as u32];
-            }
-            v.push(x);
-        }
-        for k in 0..N_ELLIPSES {
-            for (c, suffix, what) in [
-                (0, "_x", "world x component"),
-                (1, "_z", "world z component"),
-                (2, "", "magnitude"),
-            ] {
-                let vr = block + ARM26_MUSCLE_CONTACT_FORCE + 3 * k as u32 + c as u32;
-                let desc = format!("muscle-bone contact force at via-ellipse {}, {what} (0 when the ellipse is inactive)", k + 1);
-                v.push(
-                    Variable::new(
-                        vr,
-                        format!("{m}.ellipse{}.contact_force{suffix}", k + 1),
-                        desc,
-                        Output,
-                        Access::Contact(i, k, c),
-                    )
-                    .unit("N"),
-                );
+            Layout::Blocks { base, stride } => {
+                let mut m = 0;
+                while m < members {
+                    let block = base + m as u32 * stride;
+                    let mut r = 0;
+                    while r < rows.len() {
+                        assert!(rows[r].vr < stride, "a row lies outside its block");
+                        assert!(!rows[r].description.is_empty(), "a row without description");
+                        out[n] = slot(block + rows[r].vr, g, r, m, 0);
+                        n += 1;
+                        r += 1;
+                    }
+                    let mut k = 0;
+                    while k < N_ELLIPSES {
+                        let mut r = 0;
+                        while r < per_ellipse.len() {
+                            let offset = per_ellipse[r].vr + (k * per_ellipse.len()) as u32;
+                            assert!(offset < stride, "a contact force lies outside its block");
+                            assert!(
+                                !per_ellipse[r].description.is_empty(),
+                                "a row without description"
+                            );
+                            out[n] = slot(block + offset, g, r, m, k + 1);
+                            n += 1;
+                            r += 1;
+                        }
+                        k += 1;
+                    }
+                    m += 1;
+                }
             }
         }
+        g += 1;
     }
-    // parameters
-    let flags: [(u32, &str, &str, FlagField); 3] = [
-        (
-            ARM26_VR_SHOULDER_LOCKED,
-            "shoulder.locked",
-            "lock the shoulder at shoulder.locked_angle (the paper's experiments)",
-            |c| &mut c.params.options.shoulder_locked,
-        ),
-        (
-            ARM26_VR_GRAVITY_ON,
-            "gravity",
-            "apply gravity along -z (false: horizontal plane)",
-            |c| &mut c.params.options.gravity,
-        ),
-        (
-            ARM26_VR_MUSCLES_ACTIVE,
-            "muscles_active",
-            "muscles produce force (false: the torque-driven comparison model)",
-            |c| &mut c.params.options.muscles,
-        ),
-    ];
-    for (vr, name, desc, f) in flags {
-        let mut d = defaults.clone();
-        let mut x = Variable::new(vr, name.into(), desc.into(), Parameter, Access::Flag(f));
-        x.ty = Type::Boolean;
-        x.start = Some(f64::from(u8::from(*f(&mut d))));
-        v.push(x);
-    }
-    type ConfigField = (
-        u32,
-        String,
-        String,
-        Option<&'static str>,
-        Option<f64>,
-        Option<f64>,
-        fn(&mut Config) -> &mut f64,
-    );
-    let mut cfg: Vec<ConfigField> = vec![
-        (
-            ARM26_VR_SHOULDER_LOCKED_ANGLE,
-            "shoulder.locked_angle".into(),
-            "shoulder anteversion angle when locked (paper: 30 deg)".into(),
-            Some("rad"),
-            Some(-TAU),
-            Some(TAU),
-            |c| &mut c.params.options.shoulder_angle,
-        ),
-        (
-            ARM26_VR_TOLERANCE,
-            "tolerance".into(),
-            "relative tolerance of the integrator (absolute: 1e-3 of it); reads back the tolerance in use: fmi2SetupExperiment's, clamped into this range with a warning, unless set later".into(),
-            None,
-            Some(1e-12),
-            Some(1e-2),
-            |c| &mut c.tolerance,
-        ),
-        (
-            ARM26_VR_GRAVITY_ACCELERATION,
-            "gravity_acceleration".into(),
-            "gravitational acceleration".into(),
-            Some("m/s2"),
-            Some(0.0),
-            Some(MAX_GRAVITY),
-            |c| &mut c.params.skeleton.gravity,
-        ),
-        (
-            ARM26_VR_INITIAL_ANGLE,
-            "shoulder.initial_angle".into(),
-            "initial shoulder angle (ignored when locked)".into(),
-            Some("rad"),
-            Some(-TAU),
-            Some(TAU),
-            |c| &mut c.initial_angles[0],
-        ),
-        (
-            ARM26_VR_INITIAL_ANGLE + 1,
-            "elbow.initial_angle".into(),
-            "initial elbow flexion angle".into(),
-            Some("rad"),
-            Some(-TAU),
-            Some(TAU),
-            |c| &mut c.initial_angles[1],
-        ),
-        (
-            ARM26_VR_INITIAL_VELOCITY,
-            "shoulder.initial_velocity".into(),
-            "initial shoulder velocity (ignored when locked)".into(),
-            Some("rad/s"),
-            Some(-MAX_INITIAL_SPEED),
-            Some(MAX_INITIAL_SPEED),
-            |c| &mut c.initial_velocities[0],
-        ),
-        (
-            ARM26_VR_INITIAL_VELOCITY + 1,
-            "elbow.initial_velocity".into(),
-            "initial elbow velocity".into(),
-            Some("rad/s"),
-            Some(-MAX_INITIAL_SPEED),
-            Some(MAX_INITIAL_SPEED),
-            |c| &mut c.initial_velocities[1],
-        ),
-        (
-            ARM26_VR_JOINT_DAMPING,
-            "shoulder.damping".into(),
-            "passive viscous shoulder damping".into(),
-            Some("N.m.s/rad"),
-            Some(INPUT_RANGES[1].0),
-            Some(INPUT_RANGES[1].1),
-            |c| &mut c.params.skeleton.joint_damping[0],
-        ),
-        (
-            ARM26_VR_JOINT_DAMPING + 1,
-            "elbow.damping".into(),
-            "passive viscous elbow damping (e.g. the exoskeleton's)".into(),
-            Some("N.m.s/rad"),
-            Some(INPUT_RANGES[1].0),
-            Some(INPUT_RANGES[1].1),
-            |c| &mut c.params.skeleton.joint_damping[1],
-        ),
-        (
-            ARM26_VR_ADDED_INERTIA,
-            "upper_arm.added_inertia".into(),
-            "rotational inertia added to the upper arm (exoskeleton)".into(),
-            Some("kg.m2"),
-            Some(INPUT_RANGES[2].0),
-            Some(INPUT_RANGES[2].1),
-            |c| &mut c.params.skeleton.added_inertia[0],
-        ),
-        (
-            ARM26_VR_ADDED_INERTIA + 1,
-            "forearm.added_inertia".into(),
-            "rotational inertia added to the forearm (exoskeleton, Bhanpuri 2014)".into(),
-            Some("kg.m2"),
-            Some(INPUT_RANGES[2].0),
-            Some(INPUT_RANGES[2].1),
-            |c| &mut c.params.skeleton.added_inertia[1],
-        ),
-    ];
-    let segs: [(u32, &str, [RealField; 4]); 2] = [
-        (
-            ARM26_VR_UPPER_ARM,
-            "upper_arm",
-            [
-                |c| &mut c.params.skeleton.upper_arm.mass,
-                |c| &mut c.params.skeleton.upper_arm.com,
-                |c| &mut c.params.skeleton.upper_arm.length,
-                |c| &mut c.params.skeleton.upper_arm.inertia,
-            ],
-        ),
-        (
-            ARM26_VR_FOREARM,
-            "forearm",
-            [
-                |c| &mut c.params.skeleton.forearm.mass,
-                |c| &mut c.params.skeleton.forearm.com,
-                |c| &mut c.params.skeleton.forearm.length,
-                |c| &mut c.params.skeleton.forearm.inertia,
-            ],
-        ),
-    ];
-    for (base, seg, fs) in segs {
-        let fields = [
-            ("mass", "mass", "kg", (0.0, 100.0)),
-            (
-                "com",
-                "distance of the CoM from the proximal joint",
-                "m",
-                (0.0, 2.0),
-            ),
-            (
-                "length",
-                "joint-to-joint length (forearm: to the wrist)",
-                "m",
-                (0.0, 2.0),
-            ),
-            (
-                "inertia",
-                "moment of inertia about the CoM",
-                "kg.m2",
-                (1e-6, 10.0),
-            ),
-        ];
-        for (k, (field, desc, unit, (lo, hi))) in fields.iter().enumerate() {
-            cfg.push((
-                base + k as u32,
-                format!("{seg}.{field}"),
-                format!("{seg} {desc}"),
-                Some(unit),
-                Some(*lo),
-                Some(*hi),
-                fs[k],
-            ));
-        }
-    }
-    for (vr, name, desc, unit, min, max, f) in cfg {
-        let mut d = defaults.clone();
-        let mut x = Variable::new(vr, name, desc, Parameter, Access::Config(f)).range(min, max);
-        x.unit = unit;
-        x.start = Some(*f(&mut d));
-        v.push(x);
-    }
-    for (i, m) in MUSCLE_NAMES.iter().enumerate() {
-        let block = ARM26_VR_MUSCLE_PARAMS + i as u32 * ARM26_VR_MUSCLE_STRIDE;
-        for (k, (field, desc, unit, f)) in MTU_FIELDS.iter().enumerate() {
-            let mut p = defaults.params.muscles[i].mtu;
-            let mut x = Variable::new(
-                block + k as u32,
-                format!("{m}.{field}"),
-                format!("{m}: {desc}"),
-                Parameter,
-                Access::Mtu(i, *f),
-            );
-            x.unit = *unit;
-            x.start = Some(*f(&mut p));
-            let (lo, hi) = MTU_RANGES[k];
-            v.push(x.range(Some(lo), Some(hi)));
-        }
-        for (k, (field, desc, unit, f)) in ACTIVATION_FIELDS.iter().enumerate() {
-            let mut p = defaults.params.muscles[i].activation;
-            let vr = block + ARM26_MUSCLE_ACTIVATION_PARAMS + k as u32;
-            let mut x = Variable::new(
-                vr,
-                format!("{m}.{field}"),
-                format!("{m}: {desc}"),
-                Parameter,
-                Access::Activation(i, *f),
-            );
-            x.unit = *unit;
-            x.start = Some(*f(&mut p));
-            let (lo, hi) = ACTIVATION_RANGES[k];
-            v.push(x.range(Some(lo), Some(hi)));
-        }
-    }
-    v
+    assert!(n == N_VARIABLES);
+    out
 }
 
-/// The variable table and its index by value reference.
-pub struct Tables {
-    /// The variables, in the order of `ModelVariables` (1-based XML index = position + 1).
-    vars: Vec<Variable>,
-    /// Position in `vars` + 1 (0: no such variable), indexed by value reference, for the
-    /// non-Boolean ([0]) and the Boolean ([1]) variables: a lookup is an index, not a hash
-    /// (a master reads ~170 outputs a communication step; hashing took an eighth of a
-    /// 1 ms-stepped run). The value references lie below 7000, so each table holds a few
-    /// thousand entries.
-    index: [Vec<u32>; 2],
-}
-
-/// The tables of the live holders (instances, a pinned in-process copy); empty (no
-/// allocation: `Weak::new`) when there are none.
-static LIVE: Mutex<Weak<Tables>> = Mutex::new(Weak::new());
-
-impl Tables {
-    fn build() -> Self {
-        let vars = build();
-        let mut index = [Vec::new(), Vec::new()];
-        for (k, v) in vars.iter().enumerate() {
-            let t = &mut index[usize::from(v.ty == Type::Boolean)];
-            let at = v.vr as usize;
-            if t.len() <= at {
-                t.resize(at + 1, 0);
-            }
-            t[at] = k as u32 + 1;
+/// One more than the largest value reference: the length of the lookup index.
+const VR_SPAN: usize = {
+    let order = order();
+    let mut max = 0;
+    let mut p = 0;
+    while p < N_VARIABLES {
+        if order[p].vr > max {
+            max = order[p].vr;
         }
-        Self { vars, index }
+        p += 1;
     }
+    max as usize + 1
+};
 
-    /// The tables shared by every live holder, built if there is none. The last holder to
-    /// drop its `Arc` frees them (see the `Drop` impl). Never drop an `Arc<Tables>` while
-    /// holding `LIVE` (the drop locks it).
-    pub fn shared() -> Arc<Self> {
-        let mut live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
-        if let Some(t) = live.upgrade() {
-            return t;
-        }
-        let t = Arc::new(Self::build());
-        *live = Arc::downgrade(&t);
-        t
-    }
-
-    /// The variables, in the order of `ModelVariables` (1-based XML index = position + 1).
-    pub fn vars(&self) -> &[Variable] {
-        &self.vars
-    }
-
-    /// The variable with value reference `vr` and type `ty`.
-    #[inline]
-    pub fn lookup(&self, vr: u32, ty: Type) -> Option<&Variable> {
-        let k = *self.index[usize::from(ty == Type::Boolean)].get(vr as usize)?;
-        self.vars.get((k as usize).checked_sub(1)?)
-    }
-}
-
-impl Drop for Tables {
-    /// Runs when the last `Arc` is dropped. The registry's `Weak` would keep the `Arc`'s
-    /// allocation alive (a leak at dlclose), so it is reset if it refers to these tables
-    /// (strong count 0: nobody can upgrade it any more); newer tables registered by another
-    /// thread meanwhile are left alone.
-    fn drop(&mut self) {
-        let mut live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
-        if live.strong_count() == 0 {
-            *live = Weak::new();
-        }
-    }
-}
-
-/// The table, in the order of `ModelVariables` (1-based XML index = position + 1), for the
-/// in-process users (modelDescription.xml, documentation, header, tests). It pins the
-/// shared tables for the life of the process: never call it from an FMU entry point (it
-/// would leak the table at every dlclose); they use the instance's [`Tables`].
-pub fn table() -> &'static [Variable] {
-    static PINNED: OnceLock<Arc<Tables>> = OnceLock::new();
-    PINNED.get_or_init(Tables::shared).vars()
-}
-
-/// Reads a parameter or input value from a configuration and input set.
-pub fn read_setting(
-    var: &Variable,
-    cfg: &mut Config,
-    inputs: &arm26_model::model::Inputs,
-) -> Option<f64> {
-    Some(match var.access {
-        Access::Config(f) => *f(cfg),
-        Access::Mtu(i, f) => *f(&mut cfg.params.muscles[i].mtu),
-        Access::Activation(i, f) => *f(&mut cfg.params.muscles[i].activation),
-        Access::Flag(f) => f64::from(u8::from(*f(cfg))),
-        Access::Input(slot) => match slot {
-            InputSlot::Stimulation(i) => inputs.stimulation[i],
-            InputSlot::ExternalTorque(j) => inputs.external_torque[j],
-            InputSlot::ExtraDamping(j) => inputs.extra_damping[j],
-            InputSlot::ExtraInertia(j) => inputs.extra_inertia[j],
-        },
-        _ => return None,
-    })
-}
-
-/// Reads an output from an evaluation.
-pub fn read_output(var: &Variable, ev: &Evaluation) -> Option<f64> {
-    Some(match var.access {
-        Access::Joint(j, f) => f(ev, j),
-        Access::Muscle(i, f) => f(&ev.muscles[i]),
-        Access::Contact(i, k, c) => {
-            let v = ev.muscles[i].contact_force[k];
-            match c {
-                0 => v[0],
-                1 => v[1],
-                _ => arm26_model::model::skeleton::norm(v),
-            }
-        }
-        _ => return None,
-    })
-}
-
+// the index stays small (see `by_vr`)
 const _: () = assert!(
-    N_MUSCLES as u32 * ARM26_VR_MUSCLE_STRIDE + ARM26_VR_MUSCLE_OUTPUTS <= ARM26_VR_SHOULDER_LOCKED
+    VR_SPAN <= 8192,
+    "value references beyond 8191: rethink the index"
 );
+
+/// Position in table order + 1 (0: no such variable) of the non-Boolean (`[0]`) and the
+/// Boolean (`[1]`) variables, indexed by value reference (computed at compile time; fails
+/// the build if two variables of one type share a value reference). A lookup is one load,
+/// not a search: a master reads ~170 outputs a communication step (a hash took an eighth
+/// of a 1 ms-stepped run). The value references lie below 7000: two 13 KB arrays of
+/// read-only data.
+const fn by_vr() -> [[u16; VR_SPAN]; 2] {
+    assert!(N_VARIABLES < u16::MAX as usize);
+    let order = order();
+    let mut out = [[0; VR_SPAN]; 2];
+    let mut p = 0;
+    while p < N_VARIABLES {
+        let s = order[p];
+        let t = matches!(TABLE[s.group as usize].ty, Type::Boolean) as usize;
+        assert!(
+            out[t][s.vr as usize] == 0,
+            "two variables of one type share a value reference"
+        );
+        out[t][s.vr as usize] = p as u16 + 1;
+        p += 1;
+    }
+    out
+}
+
+/// The variables in table order.
+static ORDER: [Slot; N_VARIABLES] = order();
+
+/// The lookup index ([`by_vr`]).
+static BY_VR: [[u16; VR_SPAN]; 2] = by_vr();
+
+/// The variables, in the order of `ModelVariables` (1-based XML index = position + 1).
+pub fn table() -> impl ExactSizeIterator<Item = Variable> + Clone {
+    (0..N_VARIABLES).map(Variable::at)
+}
+
+/// The variable with value reference `vr` and type `ty`: an index, no allocation.
+#[inline]
+pub fn lookup(vr: u32, ty: Type) -> Option<Variable> {
+    let index = &BY_VR[usize::from(ty == Type::Boolean)];
+    let p = usize::try_from(vr).ok().and_then(|vr| index.get(vr))?;
+    Some(Variable::at(usize::from(p.checked_sub(1)?)))
+}
+
+/// One scalar variable: a row of the table for one member (a small `Copy` value).
+#[derive(Clone, Copy)]
+pub struct Variable {
+    /// Value reference.
+    pub vr: u32,
+    position: u16,
+    member: u8,
+    /// The via-ellipse, 1-based (0: none).
+    ellipse: u8,
+    group: &'static Group,
+    row: &'static Row,
+}
+
+/// A parameter or input field to write (see [`Variable::setting_mut`]).
+pub enum SettingMut<'a> {
+    /// A Boolean parameter.
+    Flag(&'a mut bool),
+    /// A Real parameter or an input.
+    Real(&'a mut f64),
+}
+
+impl Variable {
+    fn at(position: usize) -> Self {
+        let s = ORDER[position];
+        let group = &GROUPS[usize::from(s.group)];
+        let rows = if s.ellipse == 0 {
+            group.rows
+        } else {
+            group.per_ellipse
+        };
+        Self {
+            vr: s.vr,
+            position: position as u16,
+            member: s.member,
+            ellipse: s.ellipse,
+            group,
+            row: &rows[usize::from(s.row)],
+        }
+    }
+
+    /// Position in the table (1-based XML index = position + 1).
+    pub fn position(&self) -> usize {
+        usize::from(self.position)
+    }
+
+    /// Causality.
+    pub fn causality(&self) -> Causality {
+        self.group.causality
+    }
+
+    /// Type.
+    pub fn ty(&self) -> Type {
+        self.group.ty
+    }
+
+    /// Unit (declared in the XML's UnitDefinitions), if any.
+    pub fn unit(&self) -> Option<&'static str> {
+        self.row.unit
+    }
+
+    /// Lower bound.
+    pub fn min(&self) -> Option<f64> {
+        self.row.range.map(|r| r.0)
+    }
+
+    /// Upper bound.
+    pub fn max(&self) -> Option<f64> {
+        self.row.range.map(|r| r.1)
+    }
+
+    /// Index of the joint, segment or muscle (0 for a variable that is not repeated).
+    pub fn member(&self) -> usize {
+        usize::from(self.member)
+    }
+
+    /// The unique name (formatted when displayed).
+    pub fn name(&self) -> Name {
+        Name(*self)
+    }
+
+    /// What it is (formatted when displayed).
+    pub fn description(&self) -> Description {
+        Description(*self)
+    }
+
+    /// Start value (parameters and inputs; Booleans as 0/1): read from `Config::default()`
+    /// and [`start_inputs`].
+    pub fn start(&self) -> Option<f64> {
+        match self.causality() {
+            Causality::Parameter | Causality::Input => {
+                self.read_setting(&Config::default(), &start_inputs())
+            }
+            Causality::Output | Causality::Independent => None,
+        }
+    }
+
+    /// Inputs this output depends on directly (value references).
+    pub fn depends_on(&self) -> impl Iterator<Item = u32> {
+        let (joints, own) = match self.row.feedthrough {
+            Feedthrough::None => (0, None),
+            Feedthrough::JointInputs => (N_JOINTS as u32, None),
+            Feedthrough::OwnStimulation => (0, Some(ARM26_VR_STIMULATION + u32::from(self.member))),
+        };
+        (0..joints)
+            .flat_map(|j| {
+                [
+                    ARM26_VR_EXTERNAL_TORQUE + j,
+                    ARM26_VR_EXTRA_DAMPING + j,
+                    ARM26_VR_EXTRA_INERTIA + j,
+                ]
+            })
+            .chain(own)
+    }
+
+    /// The input array and index of an input.
+    pub fn input(&self) -> Option<(InputSlot, usize)> {
+        match self.row.access {
+            Access::Input(slot) => Some((slot, self.member())),
+            _ => None,
+        }
+    }
+
+    /// Checks `value` against the declared range: finite and within [min, max]. The error
+    /// text names the variable, the value and the range. fmi2SetReal (parameters and the
+    /// joint inputs) and fmi2DeSerializeFMUstate both use it.
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        let (min, max) = (self.min(), self.max());
+        let below = min.is_some_and(|lo| value < lo);
+        let above = max.is_some_and(|hi| value > hi);
+        if value.is_finite() && !below && !above {
+            return Ok(());
+        }
+        if !value.is_finite() {
+            return Err(format!("{} = {value} is not finite", self.name()));
+        }
+        let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_owned(), |b| format!("{b:e}"));
+        Err(format!(
+            "{} = {value:e} is outside its declared range [{}, {}]{}",
+            self.name(),
+            bound(min, "-inf"),
+            bound(max, "inf"),
+            self.unit().map(|u| format!(" {u}")).unwrap_or_default()
+        ))
+    }
+
+    /// Reads a parameter or input value (Booleans as 0/1) from a configuration and input
+    /// set; `None` for the others.
+    #[inline]
+    pub fn read_setting(&self, cfg: &Config, inputs: &Inputs) -> Option<f64> {
+        let m = self.member();
+        Some(match self.row.access {
+            Access::Flag(f) => f64::from(u8::from(*(f.get)(cfg))),
+            Access::Config(f) => *(f.get)(cfg),
+            Access::Segment(f) => *(f.get)(segment(cfg, m)),
+            Access::Mtu(f) => *(f.get)(&cfg.params.muscles.get(m)?.mtu),
+            Access::Activation(f) => *(f.get)(&cfg.params.muscles.get(m)?.activation),
+            Access::Input(slot) => *slot.values(inputs).get(m)?,
+            Access::Time | Access::Joint(_) | Access::Muscle(_) | Access::Contact(_) => {
+                return None
+            }
+        })
+    }
+
+    /// The field a parameter or input value is written to; `None` for the others.
+    pub fn setting_mut<'a>(
+        &self,
+        cfg: &'a mut Config,
+        inputs: &'a mut Inputs,
+    ) -> Option<SettingMut<'a>> {
+        let m = self.member();
+        Some(match self.row.access {
+            Access::Flag(f) => SettingMut::Flag((f.set)(cfg)),
+            Access::Config(f) => SettingMut::Real((f.set)(cfg)),
+            Access::Segment(f) => SettingMut::Real((f.set)(segment_mut(cfg, m))),
+            Access::Mtu(f) => SettingMut::Real((f.set)(&mut cfg.params.muscles.get_mut(m)?.mtu)),
+            Access::Activation(f) => {
+                SettingMut::Real((f.set)(&mut cfg.params.muscles.get_mut(m)?.activation))
+            }
+            Access::Input(slot) => SettingMut::Real(slot.values_mut(inputs).get_mut(m)?),
+            Access::Time | Access::Joint(_) | Access::Muscle(_) | Access::Contact(_) => {
+                return None
+            }
+        })
+    }
+
+    /// Reads an output from an evaluation; `None` for the other variables.
+    #[inline]
+    pub fn read_output(&self, ev: &Evaluation) -> Option<f64> {
+        let m = self.member();
+        Some(match self.row.access {
+            Access::Joint(f) => f(ev, m),
+            Access::Muscle(f) => f(ev.muscles.get(m)?),
+            Access::Contact(c) => {
+                let k = usize::from(self.ellipse).checked_sub(1)?;
+                let v = *ev.muscles.get(m)?.contact_force.get(k)?;
+                match c {
+                    0 => v[0],
+                    1 => v[1],
+                    _ => norm(v),
+                }
+            }
+            _ => return None,
+        })
+    }
+}
+
+/// The parameters of segment `s` (0 upper arm, 1 forearm).
+fn segment(cfg: &Config, s: usize) -> &SegmentParams {
+    match s {
+        0 => &cfg.params.skeleton.upper_arm,
+        _ => &cfg.params.skeleton.forearm,
+    }
+}
+
+/// The parameters of segment `s`, to write.
+fn segment_mut(cfg: &mut Config, s: usize) -> &mut SegmentParams {
+    match s {
+        0 => &mut cfg.params.skeleton.upper_arm,
+        _ => &mut cfg.params.skeleton.forearm,
+    }
+}
+
+/// A variable's name: the row's field, `<member>.<field>`, or
+/// `<muscle>.ellipse<k>.<field>` for a contact force.
+#[derive(Clone, Copy)]
+pub struct Name(Variable);
+
+impl fmt::Display for Name {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = &self.0;
+        let field = v.row.field;
+        match (v.group.members, v.ellipse) {
+            (Members::One, _) => f.write_str(field),
+            (members, 0) => write!(f, "{}.{field}", members.names()[v.member()]),
+            (members, k) => write!(f, "{}.ellipse{k}.{field}", members.names()[v.member()]),
+        }
+    }
+}
+
+/// A variable's description: the row's, prefixed by the member's name where the group
+/// says so; a contact force's names its via-ellipse.
+#[derive(Clone, Copy)]
+pub struct Description(Variable);
+
+impl fmt::Display for Description {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = &self.0;
+        let what = v.row.description;
+        match (v.ellipse, v.group.describe) {
+            (0, None) => f.write_str(what),
+            (0, Some(sep)) => write!(f, "{}{sep}{what}", v.group.members.names()[v.member()]),
+            (k, _) => write!(
+                f,
+                "muscle-bone contact force at via-ellipse {k}, {what} (0 when the ellipse is inactive)"
+            ),
+        }
+    }
+}
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::HashSet;
 
     #[test]
     fn names_and_value_references_are_unique() {
-        let t = table();
-        let mut names: Vec<&str> = t.iter().map(|v| v.name.as_str()).collect();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), t.len(), "duplicate names");
-        let mut vrs: Vec<(u32, bool)> = t.iter().map(|v| (v.vr, v.ty == Type::Boolean)).collect();
-        vrs.sort_unstable();
-        vrs.dedup();
-        assert_eq!(vrs.len(), t.len(), "duplicate value references");
-        let tables = Tables::shared();
-        for v in t {
-            assert_eq!(
-                tables.lookup(v.vr, v.ty).map(|x| x.name.as_str()),
-                Some(v.name.as_str())
-            );
+        let names: HashSet<String> = table().map(|v| v.name().to_string()).collect();
+        assert_eq!(names.len(), N_VARIABLES, "duplicate names");
+        let vrs: HashSet<(u32, bool)> = table().map(|v| (v.vr, v.ty() == Type::Boolean)).collect();
+        assert_eq!(vrs.len(), N_VARIABLES, "duplicate value references");
+        for (k, v) in table().enumerate() {
+            assert_eq!(v.position(), k);
+            let found = lookup(v.vr, v.ty()).map(|x| (x.position(), x.name().to_string()));
+            assert_eq!(found, Some((k, v.name().to_string())));
         }
         // every other value reference, of either kind, is unknown
-        let known: std::collections::HashSet<(u32, bool)> = vrs.iter().copied().collect();
         for vr in (0..8000).chain([u32::MAX - 1, u32::MAX]) {
             for ty in [Type::Real, Type::Boolean] {
-                if !known.contains(&(vr, ty == Type::Boolean)) {
-                    assert!(tables.lookup(vr, ty).is_none(), "{vr} {ty:?}");
+                if !vrs.contains(&(vr, ty == Type::Boolean)) {
+                    assert!(lookup(vr, ty).is_none(), "{vr} {ty:?}");
                 }
             }
         }
     }
 
     #[test]
-    fn the_shared_tables_are_freed_with_their_last_holder() {
-        let a = Tables::shared();
-        let b = Tables::shared();
-        assert!(Arc::ptr_eq(&a, &b), "live holders share one table");
-        let probe = Arc::downgrade(&a);
-        drop((a, b));
-        match probe.upgrade() {
-            // a concurrent test's table() pinned them (for the rest of the process)
-            Some(t) => assert_eq!(t.vars().as_ptr(), table().as_ptr()),
-            None => {
-                // probe keeps the allocation, so its address cannot have been reused
-                let live = LIVE.lock().unwrap_or_else(PoisonError::into_inner);
-                assert!(!live.ptr_eq(&probe), "the registry still refers to them");
+    fn names_and_descriptions_are_formatted_per_member() {
+        let text = |vr, ty| {
+            let v = lookup(vr, ty).expect("known");
+            (v.name().to_string(), v.description().to_string())
+        };
+        let flexor = ARM26_MUSCLE_ELBOW_FLEXOR * ARM26_VR_MUSCLE_STRIDE;
+        assert_eq!(
+            text(ARM26_VR_MUSCLE_PARAMS + flexor + 1, Type::Real),
+            (
+                "Elbow_flexor.l_CE_opt".into(),
+                "Elbow_flexor: optimal CE length".into()
+            )
+        );
+        assert_eq!(
+            text(ARM26_VR_MUSCLE_OUTPUTS + flexor + ARM26_MUSCLE_CONTACT_FORCE + 4, Type::Real),
+            (
+                "Elbow_flexor.ellipse2.contact_force_z".into(),
+                "muscle-bone contact force at via-ellipse 2, world z component (0 when the ellipse is inactive)".into()
+            )
+        );
+        assert_eq!(
+            text(ARM26_VR_FOREARM + 3, Type::Real),
+            (
+                "forearm.inertia".into(),
+                "forearm moment of inertia about the CoM".into()
+            )
+        );
+        assert_eq!(
+            text(ARM26_VR_ANGLE + ARM26_JOINT_ELBOW, Type::Real).0,
+            "elbow.angle"
+        );
+        assert_eq!(text(ARM26_VR_GRAVITY_ON, Type::Boolean).0, "gravity");
+        assert!(lookup(ARM26_VR_GRAVITY_ON, Type::Real).is_none());
+    }
+
+    #[test]
+    fn every_setting_has_its_own_field() {
+        // writing one parameter or input through its setter changes what its getter reads
+        // and nothing any other getter reads
+        let (cfg0, inputs0) = (Config::default(), start_inputs());
+        let settings: Vec<Variable> = table()
+            .filter(|v| matches!(v.causality(), Causality::Parameter | Causality::Input))
+            .collect();
+        for v in &settings {
+            let (mut cfg, mut inputs) = (cfg0.clone(), inputs0);
+            let old = v.read_setting(&cfg, &inputs).expect("readable");
+            let new = match v.setting_mut(&mut cfg, &mut inputs).expect("writable") {
+                SettingMut::Flag(b) => {
+                    *b = !*b;
+                    f64::from(u8::from(*b))
+                }
+                SettingMut::Real(x) => {
+                    *x += 1.0;
+                    *x
+                }
+            };
+            assert_ne!(old, new, "{}", v.name());
+            for w in &settings {
+                let expect = if w.position() == v.position() {
+                    new
+                } else {
+                    w.read_setting(&cfg0, &inputs0).expect("readable")
+                };
+                assert_eq!(
+                    w.read_setting(&cfg, &inputs),
+                    Some(expect),
+                    "{} after {}",
+                    w.name(),
+                    v.name()
+                );
             }
         }
+        for v in
+            table().filter(|v| matches!(v.causality(), Causality::Output | Causality::Independent))
+        {
+            let (mut cfg, mut inputs) = (cfg0.clone(), inputs0);
+            assert!(v.read_setting(&cfg, &inputs).is_none(), "{}", v.name());
+            assert!(
+                v.setting_mut(&mut cfg, &mut inputs).is_none(),
+                "{}",
+                v.name()
+            );
+        }
+    }
+
+    #[test]
+    fn outputs_read_their_own_quantity() {
+        let mut ev = Evaluation::default();
+        ev.angle[1] = 0.5;
+        ev.muscles[3].forces.f_mtu = 7.0;
+        ev.muscles[5].contact_force[1] = [3.0, 4.0];
+        let read = |vr| lookup(vr, Type::Real).and_then(|v| v.read_output(&ev));
+        assert_eq!(read(ARM26_VR_ANGLE + 1), Some(0.5));
+        assert_eq!(read(ARM26_VR_ANGLE), Some(0.0));
+        let block = |i: u32| ARM26_VR_MUSCLE_OUTPUTS + i * ARM26_VR_MUSCLE_STRIDE;
+        assert_eq!(read(block(3) + ARM26_MUSCLE_F_MTU), Some(7.0));
+        let contact = block(5) + ARM26_MUSCLE_CONTACT_FORCE + 3;
+        assert_eq!(read(contact), Some(3.0));
+        assert_eq!(read(contact + 1), Some(4.0));
+        assert_eq!(read(contact + 2), Some(5.0));
+        assert_eq!(read(ARM26_VR_TOLERANCE), None);
     }
 
     #[test]
     fn real_parameters_and_inputs_have_a_range_holding_their_start() {
         for v in table() {
-            if matches!(v.causality, Causality::Parameter | Causality::Input) && v.ty == Type::Real
+            if matches!(v.causality(), Causality::Parameter | Causality::Input)
+                && v.ty() == Type::Real
             {
-                let (Some(lo), Some(hi), Some(s)) = (v.min, v.max, v.start) else {
-                    panic!("{} has no min, max or start", v.name);
+                let (Some(lo), Some(hi), Some(s)) = (v.min(), v.max(), v.start()) else {
+                    panic!("{} has no min, max or start", v.name());
                 };
-                assert!(lo < hi && (lo..=hi).contains(&s), "{}", v.name);
+                assert!(lo < hi && (lo..=hi).contains(&s), "{}", v.name());
                 assert!(v.check_range(s).is_ok());
                 let e = v.check_range(hi * 2.0 + 1.0).unwrap_err();
-                assert!(e.contains(&v.name) && e.contains("declared range"), "{e}");
+                assert!(
+                    e.contains(&v.name().to_string()) && e.contains("declared range"),
+                    "{e}"
+                );
                 let e = v.check_range(f64::NAN).unwrap_err();
                 assert!(e.contains("not finite"), "{e}");
             }
@@ -1110,10 +1184,12 @@ mod tests {
     #[test]
     fn parameters_and_inputs_have_starts_outputs_none() {
         for v in table() {
-            match v.causality {
-                Causality::Parameter | Causality::Input => assert!(v.start.is_some(), "{}", v.name),
+            match v.causality() {
+                Causality::Parameter | Causality::Input => {
+                    assert!(v.start().is_some(), "{}", v.name())
+                }
                 Causality::Output | Causality::Independent => {
-                    assert!(v.start.is_none(), "{}", v.name)
+                    assert!(v.start().is_none(), "{}", v.name())
                 }
             }
         }

@@ -338,10 +338,18 @@ pub unsafe fn get_real<S: Slave>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract
     unsafe {
-        values::<S, _>(c, Call::Get, "fmi2GetReal", vr, nvr, value, |s, cx, r, v| {
-            *v = s.get_real(cx, r)?;
-            Ok(FMI2_OK)
-        })
+        values::<S, _>(
+            c,
+            Call::Get,
+            "fmi2GetReal",
+            vr,
+            nvr,
+            value,
+            |s, cx, r, v| {
+                *v = s.get_real(cx, r)?;
+                Ok(FMI2_OK)
+            },
+        )
     }
 }
 
@@ -357,10 +365,18 @@ pub unsafe fn get_integer<S: Slave>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract
     unsafe {
-        values::<S, _>(c, Call::Get, "fmi2GetInteger", vr, nvr, value, |s, cx, r, v| {
-            *v = s.get_integer(cx, r)?;
-            Ok(FMI2_OK)
-        })
+        values::<S, _>(
+            c,
+            Call::Get,
+            "fmi2GetInteger",
+            vr,
+            nvr,
+            value,
+            |s, cx, r, v| {
+                *v = s.get_integer(cx, r)?;
+                Ok(FMI2_OK)
+            },
+        )
     }
 }
 
@@ -376,10 +392,18 @@ pub unsafe fn get_boolean<S: Slave>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract
     unsafe {
-        values::<S, _>(c, Call::Get, "fmi2GetBoolean", vr, nvr, value, |s, cx, r, v| {
-            *v = fmi2Boolean::from(s.get_boolean(cx, r)?);
-            Ok(FMI2_OK)
-        })
+        values::<S, _>(
+            c,
+            Call::Get,
+            "fmi2GetBoolean",
+            vr,
+            nvr,
+            value,
+            |s, cx, r, v| {
+                *v = fmi2Boolean::from(s.get_boolean(cx, r)?);
+                Ok(FMI2_OK)
+            },
+        )
     }
 }
 
@@ -395,9 +419,15 @@ pub unsafe fn get_string<S: Slave>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract
     unsafe {
-        values::<S, _>(c, Call::Get, "fmi2GetString", vr, nvr, value, |_, _, r, _| {
-            Err(crate::slave::no_variable::<S>("String", r))
-        })
+        values::<S, _>(
+            c,
+            Call::Get,
+            "fmi2GetString",
+            vr,
+            nvr,
+            value,
+            |_, _, r, _| Err(crate::slave::no_variable::<S>("String", r)),
+        )
     }
 }
 
@@ -705,9 +735,7 @@ pub unsafe fn deserialize_fmu_state<S: Slave>(
             };
             let parsed = framing::unframe(&S::STATE_MAGIC, S::STATE_VERSION, buf)
                 .map_err(FmiError::error)
-                .and_then(|(state, payload)| {
-                    Ok((state, inst.slave.deserialize(payload, state)?))
-                });
+                .and_then(|(state, payload)| Ok((state, inst.slave.deserialize(payload, state)?)));
             match parsed {
                 Ok((state, saved)) => {
                     // SAFETY: `out` is non-null and points to NULL or one of our states

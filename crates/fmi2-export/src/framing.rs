@@ -119,10 +119,15 @@ mod tests {
     fn a_frame_round_trips_and_every_corruption_is_refused() {
         let f = frame(M, 3, State::StepComplete, b"payload");
         assert_eq!(f.len(), 7 + OVERHEAD);
-        assert_eq!(unframe(M, 3, &f), Ok((State::StepComplete, &b"payload"[..])));
+        assert_eq!(
+            unframe(M, 3, &f),
+            Ok((State::StepComplete, &b"payload"[..]))
+        );
         assert!(unframe(b"OTHERMAG", 3, &f).unwrap_err().contains("magic"));
         assert!(unframe(M, 4, &f).unwrap_err().contains("version"));
-        assert!(unframe(M, 3, &f[..f.len() - 1]).unwrap_err().contains("length"));
+        assert!(unframe(M, 3, &f[..f.len() - 1])
+            .unwrap_err()
+            .contains("length"));
         for k in 20..f.len() {
             let mut g = f.clone();
             g[k] ^= 0x10;

@@ -10,7 +10,6 @@
 
 #![allow(non_camel_case_types, non_snake_case)]
 
-
 use std::ffi::{c_void, CStr};
 
 /// The table of the 34 FMI 2.0 CS functions, expanded in a mode: `types` (the `TYPE`

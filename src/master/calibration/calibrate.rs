@@ -19,13 +19,13 @@
 //! (paper §2.3). A perturbed run the integrator gives up on (a runaway) costs
 //! [`FAILED_CASE_COST`] for its case.
 
-use crate::master::cosim::{self, MasterError, RunResult, SpindleReference};
-use crate::master::paper::criteria;
-use crate::master::fmu::importer::Fmu;
-use crate::master::calibration::open_loop_fit::{self, Equilibria, FitBudget, OpenLoopFit};
-use crate::master::paper::control_setting::{ControlParams, Movement};
-use crate::master::paper::targets::{Target, Targets, CASES};
 use crate::control::{ReflexGains, Triphasic};
+use crate::master::calibration::open_loop_fit::{self, Equilibria, FitBudget, OpenLoopFit};
+use crate::master::cosim::{self, MasterError, RunResult, SpindleReference};
+use crate::master::fmu::importer::Fmu;
+use crate::master::paper::control_setting::{ControlParams, Movement};
+use crate::master::paper::criteria;
+use crate::master::paper::targets::{Target, Targets, CASES};
 use crate::optim::{self, OptimError, PatternOptions};
 use rayon::prelude::*;
 use std::sync::Arc;

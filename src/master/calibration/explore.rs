@@ -11,11 +11,11 @@
 //! ([`crate::master::paper::experiments::Finding::margin`]), so the count decides and the margin breaks
 //! ties. The reflex gains stay as in the parameters (eq. 5 needs experimental targets).
 
-use crate::master::cosim::MasterError;
-use crate::master::paper::experiments::{self, Finding};
-use crate::master::fmu::importer::Fmu;
 use crate::master::calibration::open_loop_fit::{self, FitBudget, OpenLoopFit};
+use crate::master::cosim::MasterError;
+use crate::master::fmu::importer::Fmu;
 use crate::master::paper::control_setting::ControlParams;
+use crate::master::paper::experiments::{self, Finding};
 use rayon::prelude::*;
 use std::sync::Arc;
 

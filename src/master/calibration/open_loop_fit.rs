@@ -15,11 +15,11 @@
 //! each of up to three distinct basins it found (the surrogate locates the basins, the local
 //! searches their floors; both results are reported).
 
+use crate::control::{MinJerk, Triphasic};
 use crate::master::cosim::{self, MasterError, RunSpec, StaticProbe};
 use crate::master::fmu::importer::Fmu;
 use crate::master::paper::control_setting::{ControlParams, Movement};
 use crate::master::trace::Trace;
-use crate::control::{MinJerk, Triphasic};
 use crate::model::N_MUSCLES;
 use crate::optim::{self, BayesOptions, OptimError, PatternOptions};
 use std::sync::Arc;

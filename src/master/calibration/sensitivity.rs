@@ -16,14 +16,14 @@
 //! ±1 % of 50 ms is not, so the delay's row runs at a communication step of 1 % of the
 //! delay (0.5 ms), its base included.
 
+use crate::control::ReflexGains;
 use crate::master::calibration::calibrate::movement_spec;
+use crate::master::calibration::open_loop_fit;
 use crate::master::cosim::{self, Impulse, MasterError};
+use crate::master::fmu::importer::Fmu;
+use crate::master::paper::control_setting::ControlParams;
 use crate::master::paper::criteria;
 use crate::master::paper::experiments::pulse_onset;
-use crate::master::fmu::importer::Fmu;
-use crate::master::calibration::open_loop_fit;
-use crate::master::paper::control_setting::ControlParams;
-use crate::control::ReflexGains;
 use rayon::prelude::*;
 use std::sync::Arc;
 

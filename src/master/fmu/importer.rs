@@ -202,8 +202,7 @@ fn unpack(archive: &Path, dir: &Path, limits: &Limits) -> Result<(), ImportError
             .by_index_raw(i)
             .map_err(|e| ImportError::Zip(archive.into(), e.to_string()))?;
         declared = declared.saturating_add(entry.size());
-        if entry.name() == "modelDescription.xml" && entry.size() > limits.max_description_bytes
-        {
+        if entry.name() == "modelDescription.xml" && entry.size() > limits.max_description_bytes {
             return Err(ImportError::TooLarge(format!(
                 "modelDescription.xml of {} bytes, more than {}",
                 entry.size(),
@@ -557,7 +556,12 @@ impl Instance {
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
         let s = unsafe {
-            (self.fmu.api.fmi2SetDebugLogging)(self.comp, fmi2Boolean::from(on), p.len(), p.as_ptr())
+            (self.fmu.api.fmi2SetDebugLogging)(
+                self.comp,
+                fmi2Boolean::from(on),
+                p.len(),
+                p.as_ptr(),
+            )
         };
         self.check("fmi2SetDebugLogging", s)
     }
@@ -654,7 +658,8 @@ impl Instance {
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<Success, ImportError> {
         let n = vr.len().min(out.len());
         // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
-        let s = unsafe { (self.fmu.api.fmi2GetInteger)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
+        let s =
+            unsafe { (self.fmu.api.fmi2GetInteger)(self.comp, vr.as_ptr(), n, out.as_mut_ptr()) };
         self.check("fmi2GetInteger", s)
     }
 
@@ -662,7 +667,8 @@ impl Instance {
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Result<Success, ImportError> {
         let n = vr.len().min(values.len());
         // SAFETY: comp is a live instance of this FMU (freed only in Drop); every array passed holds the length passed with it and outlives the call
-        let s = unsafe { (self.fmu.api.fmi2SetInteger)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
+        let s =
+            unsafe { (self.fmu.api.fmi2SetInteger)(self.comp, vr.as_ptr(), n, values.as_ptr()) };
         self.check("fmi2SetInteger", s)
     }
 
@@ -757,7 +763,9 @@ impl Instance {
                 RawCall::GetRealNull(n) => {
                     (a.fmi2GetReal)(c, std::ptr::null(), n, std::ptr::null_mut())
                 }
-                RawCall::SetRealNull(n) => (a.fmi2SetReal)(c, std::ptr::null(), n, std::ptr::null()),
+                RawCall::SetRealNull(n) => {
+                    (a.fmi2SetReal)(c, std::ptr::null(), n, std::ptr::null())
+                }
                 RawCall::GetString => (a.fmi2GetString)(c, vr.as_ptr(), 1, &mut sp),
                 RawCall::SetString => (a.fmi2SetString)(c, vr.as_ptr(), 1, &sp),
                 RawCall::DirectionalDerivative => (a.fmi2GetDirectionalDerivative)(

@@ -27,8 +27,10 @@ pub fn markdown(c: &Calibration, wall_seconds: f64) -> String {
     s.push_str("\n## Step 2: open loop by Bayesian optimisation (GP, expected improvement) + pattern-search polish\n\n");
     s.push_str("| movement | u_acc | t1 [s] | RMS to minimum jerk [°] | RMS after BO alone [°] | simulations (BO + polish) | BO stopped |\n|---|---|---|---|---|---|---|\n");
     let first = &c.first_flexion_fit;
-    let mut rows: Vec<(String, &crate::master::calibration::open_loop_fit::OpenLoopFit)> =
-        vec![("flexion (before step 3)".into(), first)];
+    let mut rows: Vec<(
+        String,
+        &crate::master::calibration::open_loop_fit::OpenLoopFit,
+    )> = vec![("flexion (before step 3)".into(), first)];
     rows.extend(c.open_loops.iter().map(|(n, f)| (n.clone(), f)));
     for (name, f) in rows {
         let _ = writeln!(

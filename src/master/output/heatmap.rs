@@ -3,7 +3,9 @@
 //! cell coloured on a sequential scale (viridis, five anchors, linear in between) and
 //! labelled with its value; NaN cells stay grey. Written as `STEM.png` and `STEM.svg`.
 
-use crate::master::output::figures::{self, FigureError, FigureErrorKind, DESC_SIZE, NOTE_SIZE, TICK_SIZE};
+use crate::master::output::figures::{
+    self, FigureError, FigureErrorKind, DESC_SIZE, NOTE_SIZE, TICK_SIZE,
+};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};

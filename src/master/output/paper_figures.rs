@@ -2,10 +2,10 @@
 //! closed loop, torque-driven without and with feedback), 7A/7B (torque pulses), 8 (pulses: the
 //! same four models) and 9A/9B (internal forces of the elbow flexor), each as PNG and SVG.
 
-use crate::master::paper::experiments::Report;
 use crate::master::output::figures::{
     bar_figure, line_figure, scatter_figure, Bar, FigureError, Panel, Point, Series, Style,
 };
+use crate::master::paper::experiments::Report;
 use crate::master::trace::Trace;
 use std::path::Path;
 

@@ -5,13 +5,15 @@
 //! comparison without and with joint feedback. The findings of model-spec §8.1 are checked
 //! and reported, holding or not.
 
-use crate::master::cosim::{self, Impulse, MasterError, RunResult, RunSpec, SpindleReference, TorqueDrive};
-use crate::master::paper::criteria::{self, Criteria};
-use crate::master::fmu::importer::Fmu;
-use crate::master::calibration::open_loop_fit::{open_loop, plan, tracking_rms};
-use crate::master::paper::control_setting::{ControlParams, Movement};
-use crate::master::trace::Trace;
 use crate::control::{JointPd, ReflexGains, Triphasic};
+use crate::master::calibration::open_loop_fit::{open_loop, plan, tracking_rms};
+use crate::master::cosim::{
+    self, Impulse, MasterError, RunResult, RunSpec, SpindleReference, TorqueDrive,
+};
+use crate::master::fmu::importer::Fmu;
+use crate::master::paper::control_setting::{ControlParams, Movement};
+use crate::master::paper::criteria::{self, Criteria};
+use crate::master::trace::Trace;
 use std::sync::Arc;
 
 /// One finding of spec §8.1, checked on the runs.

@@ -215,12 +215,21 @@ mod tests {
         assert!(bad("damping_minus,12,6,1.5,1,x\n", "").contains("no row for [\"damping_minus\"]"));
         assert!(bad("damping_minus", "damping_plus").contains("appears twice"));
         assert!(bad(",x\n", ",\n").contains("column provenance"));
-        assert!(bad("damping_plus,-12,6,-1.5,1,x", "damping_plus,-12,6,-1.5,1e-300,x")
-            .contains("row 4, column dd_sd: 1e-300 must be at least 0.01"));
+        assert!(bad(
+            "damping_plus,-12,6,-1.5,1,x",
+            "damping_plus,-12,6,-1.5,1e-300,x"
+        )
+        .contains("row 4, column dd_sd: 1e-300 must be at least 0.01"));
         // an unquoted comma, a 7th column, a trailing comma: refused with row and column
         for extra in ["x,y", "x,"] {
-            let e = bad("damping_plus,-12,6,-1.5,1,x", &format!("damping_plus,-12,6,-1.5,1,{extra}"));
-            assert!(e.contains("row 4: 7 fields") && e.contains("column 7"), "{e}");
+            let e = bad(
+                "damping_plus,-12,6,-1.5,1,x",
+                &format!("damping_plus,-12,6,-1.5,1,{extra}"),
+            );
+            assert!(
+                e.contains("row 4: 7 fields") && e.contains("column 7"),
+                "{e}"
+            );
         }
     }
 
