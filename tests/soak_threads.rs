@@ -236,8 +236,8 @@ fn eight_threads_by_eight_instances_are_bit_identical_to_serial() {
 
 /// Loading and unloading the FMU (`Fmu::load` … drop: unzip, dlopen and dlclose of a fresh
 /// copy of the binary, one instance and one run per cycle) must not grow the heap either.
-/// (Until 7e4866a every cycle leaked ≈ 140 KB: the FMU binary's lazily built static tables
-/// were heap blocks nothing freed at dlclose; now they live as long as an instance does.)
+/// (A variable table built on the heap and owned by a static leaked ≈ 140 KB per cycle:
+/// nothing frees a static of an unloaded library. The table is static data now.)
 #[test]
 fn loading_and_unloading_the_fmu_leaks_nothing() {
     let _g = lock();

@@ -115,11 +115,9 @@
 //! of 8 measured alike within that noise; the full search every iteration was no better.
 
 use super::gp::{fit_ml, quasi_newton, refit_ml, Gp, GpHyper, HyperSearch};
-use super::pattern::{pattern_search, PatternOptions};
 use super::rng::{distance2, latin_hypercube, RSequence, SplitMix64};
 use super::{best_finite, from_unit, to_unit, validate_bounds, validate_point};
 use super::{OptimError, OptimResult};
-use std::convert::Infallible;
 
 /// Options of [`bayes_minimize`].
 #[derive(Clone, Debug, PartialEq)]
@@ -151,9 +149,6 @@ pub struct BayesOptions {
     pub refine: usize,
     /// Evaluations of EI (or of the mean) per refinement (default 30).
     pub refine_evals: usize,
-    /// Refine by quasi-Newton on EI's analytic gradient (default true); false: by pattern
-    /// search from a mesh of 0.02 down to 1e-6.
-    pub refine_gradient: bool,
     /// Smallest distance (unit box) of a new point to the evaluated ones (default 1e-6).
     pub min_distance: f64,
     /// Box and effort of the hyperparameter fit.
@@ -174,7 +169,6 @@ impl Default for BayesOptions {
             candidates: 250,
             refine: 4,
             refine_evals: 30,
-            refine_gradient: true,
             exploit_every: 5,
             min_distance: 1e-6,
             hyper: HyperSearch::default(),
@@ -446,56 +440,36 @@ fn maximise_ei(
     let unit = vec![(0.0, 1.0); d];
     for c in seeds {
         let u0 = point(c);
-        let found = if opts.refine_gradient {
-            // Quasi-Newton on the analytic gradient: of the mean, or of ln EI (smoother
-            // than EI, whose tails are flat to the last digit, and scale-free).
-            let (mut dm, mut dv) = (vec![0.0; d], vec![0.0; d]);
-            let phi = |u: &[f64], g: &mut [f64]| {
-                if too_close(u, data, tol2) {
-                    return None;
-                }
-                let (mean, var) = gp.predict_grad(u, &mut k, &mut dm, &mut dv);
-                if exploit {
-                    g.copy_from_slice(&dm);
-                    return Some(mean);
-                }
-                let sigma = var.sqrt();
-                let (e, de_dm, de_ds) = ei_partials(mean, sigma, best, xi);
-                if !(e > 0.0 && e.is_finite()) {
-                    return None;
-                }
-                let ds = if sigma > 1e-300 { 0.5 / sigma } else { 0.0 };
-                for ((gi, &a), &b) in g.iter_mut().zip(&dm).zip(&dv) {
-                    *gi = -(de_dm * a + de_ds * ds * b) / e;
-                }
-                Some(-e.ln())
-            };
-            quasi_newton(phi, u0, &unit, opts.refine_evals.max(1), 1e-9, 1e-12, 0.1).map(
-                |(u, f, _)| {
-                    let e = if exploit { -f } else { (-f).exp() };
-                    (u, e)
-                },
-            )
-        } else {
-            let popts = PatternOptions {
-                initial_mesh: 0.02,
-                min_mesh: 1e-6,
-                max_evals: opts.refine_evals.max(1),
-                ..Default::default()
-            };
-            let cost = |u: &[f64]| -> Result<f64, Infallible> {
-                Ok(if too_close(u, data, tol2) {
-                    f64::NAN
-                } else if exploit {
-                    gp.cross(u, &mut k)
-                } else {
-                    let (mean, v) = gp.predict_with(u, &mut k);
-                    -expected_improvement(mean, v.sqrt(), best, xi)
-                })
-            };
-            pattern_search(cost, u0, &unit, &popts)
-                .ok()
-                .map(|r| (r.x, -r.f))
+        // quasi-Newton on the analytic gradient: of the mean, or of ln EI (smoother than
+        // EI, whose tails are flat to the last digit, and scale-free)
+        let found = {
+        let (mut dm, mut dv) = (vec![0.0; d], vec![0.0; d]);
+        let phi = |u: &[f64], g: &mut [f64]| {
+            if too_close(u, data, tol2) {
+                return None;
+            }
+            let (mean, var) = gp.predict_grad(u, &mut k, &mut dm, &mut dv);
+            if exploit {
+                g.copy_from_slice(&dm);
+                return Some(mean);
+            }
+            let sigma = var.sqrt();
+            let (e, de_dm, de_ds) = ei_partials(mean, sigma, best, xi);
+            if !(e > 0.0 && e.is_finite()) {
+                return None;
+            }
+            let ds = if sigma > 1e-300 { 0.5 / sigma } else { 0.0 };
+            for ((gi, &a), &b) in g.iter_mut().zip(&dm).zip(&dv) {
+                *gi = -(de_dm * a + de_ds * ds * b) / e;
+            }
+            Some(-e.ln())
+        };
+        quasi_newton(phi, u0, &unit, opts.refine_evals.max(1), 1e-9, 1e-12, 0.1).map(
+            |(u, f, _)| {
+                let e = if exploit { -f } else { (-f).exp() };
+                (u, e)
+            },
+        )
         };
         if let Some((u, e)) = found {
             if best_pt.as_ref().map_or(true, |b| e > b.1) {
@@ -655,6 +629,8 @@ pub fn bayes_minimize<E>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::optim::pattern::{pattern_search, PatternOptions};
+    use std::convert::Infallible;
 
     fn ok(v: f64) -> Result<f64, Infallible> {
         Ok(v)
