@@ -305,13 +305,50 @@ fn bad_input_is_refused_naming_the_value() {
 }
 
 #[test]
-fn the_program_runs_from_any_directory_with_its_built_in_setting() {
+fn a_copied_binary_runs_from_any_directory_with_its_built_in_setting_and_library() {
     let d = scratch("anywhere");
+    // the program alone in a folder: no params/, no libarm26.so beside it
+    let bin = d.join("bin");
+    std::fs::create_dir_all(&bin).expect("bin");
+    let exe = bin.join("arm26");
+    std::fs::copy(env!("CARGO_BIN_EXE_arm26"), &exe).expect("copy the program");
     let out = d.join("out");
-    let o = arm26(&d, &["run", "reference", "--out", &out.to_string_lossy()])
+    let o = Command::new(&exe)
+        .args(["run", "reference", "--out", &out.to_string_lossy()])
+        .env("TMPDIR", d.join("tmp"))
         .current_dir("/")
         .output()
         .expect("run");
     assert!(o.status.success(), "{}", text(&o));
-    assert!(out.join("summary.md").exists());
+    assert!(out.join("summary.md").exists() && out.join("Arm26.fmu").exists());
+}
+
+#[test]
+fn a_failing_run_is_named_and_leaves_no_folder() {
+    let d = scratch("named");
+    let mut v: serde_json::Value =
+        serde_json::from_str(include_str!("../params/control.json")).expect("control.json");
+    // over 10 s the open-loop run with negative damping runs away
+    v["duration"] = serde_json::json!(10.0);
+    let p = d.join("d10.json");
+    std::fs::write(&p, serde_json::to_string(&v).expect("json")).expect("write");
+    let out = d.join("out");
+    let o = run(
+        &d,
+        &[
+            "run",
+            "static",
+            "--params",
+            &p.to_string_lossy(),
+            "--out",
+            &out.to_string_lossy(),
+        ],
+    );
+    assert!(!o.status.success());
+    assert!(
+        text(&o).contains("run static_damping_minus_torque_open:") && text(&o).contains("runaway"),
+        "{}",
+        text(&o)
+    );
+    assert!(!out.exists() && hidden(&d).is_empty(), "{:?}", hidden(&d));
 }

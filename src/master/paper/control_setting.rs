@@ -235,3 +235,38 @@ impl ControlParams {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_built_in_setting_loads_and_a_byte_order_mark_is_accepted() {
+        let text = include_str!("../../../params/control.json");
+        let p = ControlParams::builtin().expect("built in");
+        assert_eq!(ControlParams::parse(&format!("\u{feff}{text}")), Ok(p));
+    }
+
+    #[test]
+    fn errors_name_the_field_its_value_and_range() {
+        let text = include_str!("../../../params/control.json");
+        let e = ControlParams::parse(&text.replace("\"duration\": 1.0", "\"duration\": -1.0"))
+            .unwrap_err();
+        assert!(e.starts_with("duration = -1 must be in [0.5, 10]"), "{e}");
+        let e = ControlParams::parse(
+            &text.replace("\"impulse_torque\": 5.0", "\"impulse_torque\": 1e308"),
+        )
+        .unwrap_err();
+        assert!(e.contains("impulse_torque = 1e308"), "{e}");
+        let e = ControlParams::parse(&text.replace("\"robot_damping\"", "\"robot_dampng\""))
+            .unwrap_err();
+        assert!(e.contains("unknown field `robot_dampng`"), "{e}");
+        let e = ControlParams::parse(&text.replace("\"kp\": 4.0", "\"kp\": 1e9")).unwrap_err();
+        assert!(e.contains("torque_feedback.kp = 1e9"), "{e}");
+        let e = ControlParams::parse(&text.replace("-0.032", "-0.5")).unwrap_err();
+        assert!(
+            e.contains("static_perturbations[1] (inertia decrease) = -0.5"),
+            "{e}"
+        );
+    }
+}
