@@ -224,7 +224,12 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     let rep: Report =
         experiments::reproduce(&fmu, &params, which, &mut progress).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    summary::write(&rep, run.path())?;
+    let control = match &common.params {
+        Some(p) => p.display().to_string(),
+        None => "built in (params/control.json at build time)".to_owned(),
+    };
+    let provenance = summary::Provenance::now(&control, &params, &fmu.description.guid);
+    summary::write(&rep, run.path(), &provenance)?;
     write_figures(&rep, run.path())?;
     let mut table = None;
     if let Some(t) = &targets {

@@ -274,7 +274,17 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
     for m in MUSCLE_NAMES {
         names.push(format!("u_closed.{m}"));
     }
-    let mut trace = Trace::new(&spec.name, names);
+    let units: Vec<String> = names
+        .iter()
+        .map(|n| {
+            if n.starts_with("u_open.") || n.starts_with("u_closed.") {
+                "1".to_owned()
+            } else {
+                fmu.unit(n).unwrap_or_default().to_owned()
+            }
+        })
+        .collect();
+    let mut trace = Trace::new(&spec.name, names).with_units(units);
     let mut out = vec![0.0; v.outputs.len()];
     let mut spindle = SpindleReference::default();
     let (mut grid_torque, mut grid_angle, mut grid_velocity) = (Vec::new(), Vec::new(), Vec::new());

@@ -13,18 +13,30 @@ pub struct Trace {
     pub names: Vec<String>,
     /// `values[c][k]`: column c at time k.
     pub values: Vec<Vec<f64>>,
+    /// Unit of each column (as the FMU declares it, "1" for the master's stimulations;
+    /// empty: none).
+    pub units: Vec<String>,
 }
 
 impl Trace {
     /// An empty trace with these columns.
     pub fn new(name: &str, names: Vec<String>) -> Self {
         let values = vec![Vec::new(); names.len()];
+        let units = vec![String::new(); names.len()];
         Self {
             name: name.into(),
             time: Vec::new(),
             names,
             values,
+            units,
         }
+    }
+
+    /// The same trace with these column units (one per column).
+    pub fn with_units(mut self, units: Vec<String>) -> Self {
+        self.units = units;
+        self.units.resize(self.names.len(), String::new());
+        self
     }
 
     /// Appends one row (one value per column).
@@ -62,22 +74,43 @@ impl Trace {
         Some(c[k - 1] + w * (c[k] - c[k - 1]))
     }
 
-    /// CSV with a `time` column first, full precision.
+    /// CSV with a `time` column first. Headers carry the unit in brackets
+    /// (`elbow.angle [rad]`): one header row, so pandas, R, Excel and gnuplot read the file
+    /// as they read any CSV, and the unit stays with its column. Values in SI, each in the
+    /// shortest text that reads back to the same number ([`csv_number`]).
     pub fn to_csv(&self) -> String {
-        let mut s = String::from("time");
-        for n in &self.names {
+        let mut s = String::from("time [s]");
+        for (n, u) in self.names.iter().zip(&self.units) {
             s.push(',');
             s.push_str(n);
+            if !u.is_empty() {
+                let _ = write!(s, " [{u}]");
+            }
         }
         s.push('\n');
         for k in 0..self.time.len() {
-            let _ = write!(s, "{}", self.time[k]);
+            s.push_str(&csv_number(self.time[k]));
             for c in &self.values {
-                let _ = write!(s, ",{}", c[k]);
+                s.push(',');
+                s.push_str(&csv_number(c[k]));
             }
             s.push('\n');
         }
         s
+    }
+}
+
+/// The shortest text that parses back to `v` exactly: plain decimals for magnitudes in
+/// [1e-4, 1e15), scientific notation otherwise (so 1e-30 is not thirty digits); zero of
+/// either sign is `0`.
+pub fn csv_number(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if !v.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
     }
 }
 
@@ -93,6 +126,29 @@ mod tests {
         assert_eq!(t.at("a", 0.25), Some(0.5));
         assert_eq!(t.at("b", 5.0), Some(3.0));
         assert_eq!(t.at("c", 0.0), None);
-        assert_eq!(t.to_csv(), "time,a,b\n0,0,1\n1,2,3\n");
+        assert_eq!(t.to_csv(), "time [s],a,b\n0,0,1\n1,2,3\n");
+        let t = t.with_units(vec!["rad".into(), String::new()]);
+        assert!(t.to_csv().starts_with("time [s],a [rad],b\n"));
+    }
+
+    #[test]
+    fn numbers_are_the_shortest_that_read_back() {
+        use super::csv_number;
+        for v in [
+            0.1,
+            1.0 / 3.0,
+            1e-30,
+            -2.5e-300,
+            123456.789,
+            1e20,
+            f64::MIN_POSITIVE,
+        ] {
+            let s = csv_number(v);
+            assert_eq!(s.parse::<f64>(), Ok(v), "{s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+        assert_eq!(csv_number(-0.0), "0");
+        assert_eq!(csv_number(1e-30), "1e-30");
+        assert_eq!(csv_number(0.25), "0.25");
     }
 }

@@ -80,7 +80,7 @@ pub struct ScalarVariable {
     pub causality: Option<String>,
     /// Real type element.
     #[serde(rename = "Real", default)]
-    pub real: Option<Ignored>,
+    pub real: Option<RealAttributes>,
     /// Integer type element.
     #[serde(rename = "Integer", default)]
     pub integer: Option<Ignored>,
@@ -93,6 +93,14 @@ pub struct ScalarVariable {
     /// Enumeration type element.
     #[serde(rename = "Enumeration", default)]
     pub enumeration: Option<Ignored>,
+}
+
+/// The attributes of a `<Real>` element the master reads (the unit, for CSV headers).
+#[derive(Debug, Clone, Deserialize, Default)]
+pub struct RealAttributes {
+    /// Unit (declared in `<UnitDefinitions>`), if any.
+    #[serde(rename = "@unit", default)]
+    pub unit: Option<String>,
 }
 
 /// A type element whose attributes the importer does not need.

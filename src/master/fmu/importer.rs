@@ -392,6 +392,18 @@ impl Fmu {
         self.vr(name, VarType::Real)
     }
 
+    /// The unit the description declares for a Real variable (`None` when it has none or
+    /// there is no such variable).
+    pub fn unit(&self, name: &str) -> Option<&str> {
+        self.description
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .and_then(|v| v.real.as_ref())
+            .and_then(|r| r.unit.as_deref())
+    }
+
     /// Creates a Co-Simulation instance (`echo` prints the FMU's messages to stderr too).
     pub fn instantiate(
         self: &Arc<Self>,

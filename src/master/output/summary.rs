@@ -92,16 +92,23 @@ pub fn table1(r: &Report, t: &Targets) -> String {
 /// A compact terminal table: findings and the criteria of every run.
 pub fn summary_terminal(r: &Report) -> String {
     let mut s = String::new();
+    let w = r
+        .runs
+        .iter()
+        .map(|run| run.name.len())
+        .max()
+        .unwrap_or(3)
+        .max(3);
     let _ = writeln!(
         s,
-        "{:<28} {:>9} {:>9} {:>8} {:>7}",
+        "{:<w$} {:>9} {:>9} {:>8} {:>7}",
         "run", "v0 [°/s]", "d [°]", "end [°]", "fb [%]"
     );
     for run in &r.runs {
         let c = &run.criteria;
         let _ = writeln!(
             s,
-            "{:<28.28} {:>9.2} {:>9.3} {:>8.2} {:>7.2}",
+            "{:<w$} {:>9.2} {:>9.3} {:>8.2} {:>7.2}",
             run.name,
             c.early_velocity,
             c.dysmetria,
@@ -109,7 +116,12 @@ pub fn summary_terminal(r: &Report) -> String {
             100.0 * c.feedback_share
         );
     }
-    s.push('\n');
+    s.push_str(
+        "v0: early velocity, 155 ms after the elbow first exceeds 10 °/s; d: dysmetria, the angle at\n\
+         the first correction minus the angle at 1 s, positive = overshoot; end: the angle at the end of\n\
+         the run; fb: the largest share of the reflex in the elbow muscles' stimulation. NaN: not found\n\
+         (no 10 °/s, or no correction point).\n\n",
+    );
     for f in &r.findings {
         let _ = writeln!(
             s,
@@ -124,8 +136,103 @@ pub fn summary_terminal(r: &Report) -> String {
     s
 }
 
-/// Writes `runs/<name>.csv` for every run and `summary.md` into `dir`.
-pub fn write(r: &Report, dir: &Path) -> Result<(), String> {
+/// What produced a result: printed at the top of `summary.md`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Provenance {
+    /// The control setting's file, or that it was the built-in one.
+    pub control: String,
+    /// FNV-1a 64 of the setting as the program read it (its canonical JSON), in hex: the
+    /// same setting gives the same hash whatever the file's layout.
+    pub control_hash: String,
+    /// GUID of the FMU the runs used.
+    pub fmu_guid: String,
+    /// Relative tolerance the master asked the FMU for.
+    pub tolerance: f64,
+    /// Version of this program.
+    pub version: String,
+    /// When the runs were made (UTC, ISO 8601).
+    pub date: String,
+    /// The command line.
+    pub command: String,
+}
+
+impl Provenance {
+    /// The provenance of a run of this program now: `control` names the setting's source.
+    pub fn now(control: &str, setting: &impl serde::Serialize, fmu_guid: &str) -> Self {
+        let json = serde_json::to_string(setting).unwrap_or_default();
+        let hash = fmi2_export::framing::fnv1a(json.as_bytes(), fmi2_export::framing::FNV_BASIS);
+        let command: Vec<String> = std::env::args().map(|a| shell_word(&a)).collect();
+        Self {
+            control: control.into(),
+            control_hash: format!("{hash:016x}"),
+            fmu_guid: fmu_guid.into(),
+            tolerance: crate::master::cosim::EXPERIMENT_TOLERANCE,
+            version: env!("CARGO_PKG_VERSION").into(),
+            date: utc_now(),
+            command: command.join(" "),
+        }
+    }
+
+    /// The block at the top of `summary.md`.
+    pub fn markdown(&self) -> String {
+        format!(
+            "## Provenance\n\n| | |\n|---|---|\n| control setting | {} |\n| setting hash (FNV-1a 64 of its JSON) | `{}` |\n| FMU GUID | `{}` |\n| tolerance asked of the FMU | {:e} |\n| arm26 version | {} |\n| date (UTC) | {} |\n| command | `{}` |\n\n",
+            self.control,
+            self.control_hash,
+            self.fmu_guid,
+            self.tolerance,
+            self.version,
+            self.date,
+            self.command.replace('`', "'")
+        )
+    }
+}
+
+/// `a` as a shell would need it quoted to give it back.
+fn shell_word(a: &str) -> String {
+    let plain = !a.is_empty()
+        && a.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_./=:,+@%".contains(c));
+    if plain {
+        a.to_owned()
+    } else {
+        format!("'{}'", a.replace('\'', "'\\''"))
+    }
+}
+
+/// The current time, UTC, as `YYYY-MM-DDTHH:MM:SSZ`.
+fn utc_now() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    civil(secs)
+}
+
+/// `secs` since 1970-01-01T00:00:00Z as ISO 8601 (days to a proleptic Gregorian date by
+/// Howard Hinnant's `civil_from_days`).
+fn civil(secs: u64) -> String {
+    let days = (secs / 86_400) as i64;
+    let rem = secs % 86_400;
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
+}
+
+/// Writes `runs/<name>.csv` for every run and `summary.md` (with `provenance` at its top)
+/// into `dir`.
+pub fn write(r: &Report, dir: &Path, provenance: &Provenance) -> Result<(), String> {
     let runs = dir.join("runs");
     std::fs::create_dir_all(&runs).map_err(|e| format!("cannot create {}: {e}", runs.display()))?;
     for run in &r.runs {
@@ -134,6 +241,26 @@ pub fn write(r: &Report, dir: &Path) -> Result<(), String> {
             .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
     let p = dir.join("summary.md");
-    std::fs::write(&p, summary_markdown(r))
-        .map_err(|e| format!("cannot write {}: {e}", p.display()))
+    let md = summary_markdown(r);
+    let md = match md.split_once('\n') {
+        Some((title, rest)) => format!("{title}\n\n{}{}", provenance.markdown(), rest.trim_start()),
+        None => md,
+    };
+    std::fs::write(&p, md).map_err(|e| format!("cannot write {}: {e}", p.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{civil, shell_word};
+
+    #[test]
+    fn dates_and_shell_words() {
+        assert_eq!(civil(0), "1970-01-01T00:00:00Z");
+        // 2000-02-29 12:34:56 UTC
+        assert_eq!(civil(951_827_696), "2000-02-29T12:34:56Z");
+        assert_eq!(civil(4_102_444_800), "2100-01-01T00:00:00Z");
+        assert_eq!(shell_word("--out"), "--out");
+        assert_eq!(shell_word("a b"), "'a b'");
+        assert_eq!(shell_word("it's"), "'it'\\''s'");
+    }
 }
