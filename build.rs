@@ -109,9 +109,7 @@ fn embedded_library() -> Result<PathBuf, String> {
             cmd.env_remove(&k);
         }
     }
-    let status = cmd
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
         return Err(format!("cargo build -p arm26-fmu: {status}"));
     }

@@ -157,6 +157,22 @@ pub struct Panel {
     pub y_label: String,
     /// The lines, drawn in order; each one gets a legend entry.
     pub series: Vec<Series>,
+    /// Shaded intervals of the horizontal axis (e.g. a perturbation pulse), drawn under
+    /// the lines; each one gets a legend entry after those of the series.
+    pub bands: Vec<Band>,
+}
+
+/// A shaded interval `from..to` of a [`Panel`]'s horizontal axis, over its full height.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Band {
+    /// The legend entry (e.g. "pulse").
+    pub label: String,
+    /// Start of the interval; a non-finite bound draws no band (the legend entry stays).
+    pub from: f64,
+    /// End of the interval.
+    pub to: f64,
+    /// Index into the palette; the band is a light tint of that colour.
+    pub colour: usize,
 }
 
 /// One bar of a [`bar_figure`].
@@ -369,13 +385,13 @@ fn finite_runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
 /// How the tick labels of one axis are written: the fewest digits that still show every
 /// tick plotters will place exactly, in scientific notation for very large or small
 /// magnitudes, and never as "-0".
-struct Ticks {
+pub(super) struct Ticks {
     scientific: bool,
     digits: usize,
 }
 
 impl Ticks {
-    fn new(range: &std::ops::Range<f64>, count: usize) -> Self {
+    pub(super) fn new(range: &std::ops::Range<f64>, count: usize) -> Self {
         let ticks = RangedCoordf64::from(range.clone()).key_points(count);
         let magnitude = range.start.abs().max(range.end.abs());
         let scientific = !(1e-4..1e6).contains(&magnitude);
@@ -396,7 +412,7 @@ impl Ticks {
         Self { scientific, digits }
     }
 
-    fn format(&self, v: f64) -> String {
+    pub(super) fn format(&self, v: f64) -> String {
         let d = self.digits;
         let s = if self.scientific && v == 0.0 {
             "0".to_string()
@@ -412,38 +428,328 @@ impl Ticks {
     }
 }
 
-/// The corner of a panel that the fewest data points fall into, for its legend.
-fn quiet_corner(
-    panel: &Panel,
-    x: &std::ops::Range<f64>,
-    y: &std::ops::Range<f64>,
-) -> SeriesLabelPosition {
-    // Counts for upper right, upper left, lower right, lower left, in order of preference.
-    let mut counts = [0usize; 4];
-    let (w, h) = (x.end - x.start, y.end - y.start);
-    for s in &panel.series {
-        for (&a, &b) in s.x.iter().zip(&s.y) {
-            if !(a.is_finite() && b.is_finite()) {
-                continue;
-            }
-            let (u, v) = ((a - x.start) / w, (b - y.start) / h);
-            let right = u > 0.55;
-            let left = u < 0.45;
-            let upper = v > 0.6;
-            let lower = v < 0.4;
-            counts[0] += usize::from(right && upper);
-            counts[1] += usize::from(left && upper);
-            counts[2] += usize::from(right && lower);
-            counts[3] += usize::from(left && lower);
+/// The styles the series of one panel are drawn with: `styles` in order, except that a
+/// style whose colour and dash an earlier series already has is replaced, so that no two
+/// series of a panel look alike. The replacement keeps the dash and takes the next palette
+/// colour no series of the panel uses; failing that, the first free colour and dash pair;
+/// (with more than 30 series, duplicates are left as they are).
+pub fn distinct_styles(styles: &[Style]) -> Vec<Style> {
+    let key = |s: &Style| (s.colour % PALETTE.len(), s.dash);
+    let mut out: Vec<Style> = Vec::with_capacity(styles.len());
+    for (i, &s) in styles.iter().enumerate() {
+        let taken = |t: &Style| out.iter().any(|u| key(u) == key(t));
+        if !taken(&s) {
+            out.push(s);
+            continue;
+        }
+        // Colours of the panel's other series, not only those already placed.
+        let used = |c: usize| {
+            styles
+                .iter()
+                .enumerate()
+                .any(|(j, u)| j != i && u.colour % PALETTE.len() == c % PALETTE.len())
+                || out
+                    .iter()
+                    .any(|u| u.colour % PALETTE.len() == c % PALETTE.len())
+        };
+        let unused_colour = (1..PALETTE.len())
+            .map(|k| Style {
+                colour: (s.colour + k) % PALETTE.len(),
+                dash: s.dash,
+            })
+            .find(|t| !used(t.colour));
+        let any_free = || {
+            [s.dash, Dash::Solid, Dash::Dashed, Dash::Dotted]
+                .into_iter()
+                .flat_map(|dash| (0..PALETTE.len()).map(move |colour| Style { colour, dash }))
+                .find(|t| !taken(t))
+        };
+        out.push(unused_colour.or_else(any_free).unwrap_or(s));
+    }
+    out
+}
+
+/// Margin kept free on each side of a figure title.
+const TITLE_MARGIN: u32 = 16;
+/// Smallest title size on one line, and the sizes a title wrapped on two lines may take.
+const TITLE_MIN_SIZE: u32 = 24;
+const TITLE_WRAPPED_SIZES: std::ops::RangeInclusive<u32> = 12..=24;
+
+/// How a figure title is set: its font size and its lines (one, or two when one line
+/// would not fit at a readable size).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TitleLayout {
+    /// Font size in pixels.
+    pub size: u32,
+    /// The lines, top to bottom.
+    pub lines: Vec<String>,
+}
+
+impl TitleLayout {
+    /// The width in pixels of the widest line.
+    pub fn width(&self) -> u32 {
+        self.lines
+            .iter()
+            .map(|l| title_width(l, self.size))
+            .max()
+            .unwrap_or(0)
+    }
+}
+
+fn title_font(size: u32) -> TextStyle<'static> {
+    (FAMILY, size, FontStyle::Bold).into_font().color(&BLACK)
+}
+
+/// The width of `text` in the bold title font of `size` (0 if the font is unavailable).
+fn title_width(text: &str, size: u32) -> u32 {
+    ensure_fonts();
+    title_font(size).font.box_size(text).map_or(0, |b| b.0)
+}
+
+/// The width of `text` in the regular font of `size` (0 if the font is unavailable).
+fn text_width(text: &str, size: u32) -> u32 {
+    ensure_fonts();
+    font(size).font.box_size(text).map_or(0, |b| b.0)
+}
+
+/// Sets `title` for a canvas `width` pixels wide, keeping [`TITLE_MARGIN`] free each side:
+/// one line at the largest size from 30 down to 24 px that fits; else two lines, broken at
+/// the space that balances them best, at the largest size from 24 down to 12 px that fits;
+/// else those two lines at 12 px.
+pub fn title_layout(title: &str, width: u32) -> TitleLayout {
+    let room = width.saturating_sub(2 * TITLE_MARGIN);
+    for size in (TITLE_MIN_SIZE..=TITLE_SIZE).rev() {
+        if title_width(title, size) <= room {
+            return TitleLayout {
+                size,
+                lines: vec![title.to_string()],
+            };
         }
     }
-    let best = (0..4).min_by_key(|&i| counts[i]).unwrap_or(0);
-    match best {
-        1 => SeriesLabelPosition::UpperLeft,
-        2 => SeriesLabelPosition::LowerRight,
-        3 => SeriesLabelPosition::LowerLeft,
-        _ => SeriesLabelPosition::UpperRight,
+    let words: Vec<&str> = title.split(' ').collect();
+    let split = |size: u32| {
+        (1..words.len())
+            .map(|k| vec![words[..k].join(" "), words[k..].join(" ")])
+            .min_by_key(|lines| {
+                lines
+                    .iter()
+                    .map(|l| title_width(l, size))
+                    .max()
+                    .unwrap_or(0)
+            })
+    };
+    let Some(_) = split(TITLE_MIN_SIZE) else {
+        // One word: shrink it until it fits.
+        let size = (TITLE_WRAPPED_SIZES.rev())
+            .find(|&s| title_width(title, s) <= room)
+            .unwrap_or(*TITLE_WRAPPED_SIZES.start());
+        return TitleLayout {
+            size,
+            lines: vec![title.to_string()],
+        };
+    };
+    let mut last = None;
+    for size in TITLE_WRAPPED_SIZES.rev() {
+        let lines = split(size).unwrap_or_default();
+        let layout = TitleLayout { size, lines };
+        if layout.width() <= room {
+            return layout;
+        }
+        last = Some(layout);
     }
+    last.unwrap_or(TitleLayout {
+        size: *TITLE_WRAPPED_SIZES.start(),
+        lines: vec![title.to_string()],
+    })
+}
+
+/// Legend geometry, in pixels: inner padding, row height, line sample length, gap between
+/// sample and text, gap between columns, and distance from the plot's edges.
+const LEGEND_PAD: u32 = 8;
+const LEGEND_ROW: u32 = 22;
+const LEGEND_SAMPLE: u32 = 24;
+const LEGEND_GAP: u32 = 8;
+const LEGEND_COLUMN_GAP: u32 = 16;
+const LEGEND_OFFSET: i32 = 8;
+/// Largest share of the plot's height that headroom for a legend may take.
+const LEGEND_MAX_HEADROOM: f64 = 0.6;
+
+/// Where a panel's legend goes: its box in the pixels of the plotting area (origin at the
+/// top left), its number of columns, and the vertical axis range the panel is drawn with
+/// (the data range, or that range extended upwards to make room for the legend above the data).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendPlacement {
+    /// Left edge of the box.
+    pub x: i32,
+    /// Top edge of the box.
+    pub y: i32,
+    /// Width of the box.
+    pub width: u32,
+    /// Height of the box.
+    pub height: u32,
+    /// Entries are laid out row by row in this many columns.
+    pub columns: usize,
+    /// The vertical axis range to draw the panel with.
+    pub y_range: std::ops::Range<f64>,
+}
+
+impl LegendPlacement {
+    /// Whether the point `(px, py)` (plot pixels) lies in the box grown by `grow` pixels.
+    pub fn covers(&self, px: f64, py: f64, grow: f64) -> bool {
+        px >= self.x as f64 - grow
+            && px <= (self.x + self.width as i32) as f64 + grow
+            && py >= self.y as f64 - grow
+            && py <= (self.y + self.height as i32) as f64 + grow
+    }
+}
+
+/// The pixel of the data point `(x, y)` in a plotting area of `plot` pixels showing
+/// `xr` by `yr` (origin at the top left).
+pub fn plot_pixel(
+    plot: (u32, u32),
+    xr: &std::ops::Range<f64>,
+    yr: &std::ops::Range<f64>,
+    (x, y): (f64, f64),
+) -> (f64, f64) {
+    let (w, h) = (
+        plot.0.saturating_sub(1) as f64,
+        plot.1.saturating_sub(1) as f64,
+    );
+    (
+        (x - xr.start) / (xr.end - xr.start) * w,
+        (yr.end - y) / (yr.end - yr.start) * h,
+    )
+}
+
+/// Size of a legend of entries whose texts are `widths` pixels wide, in `columns` columns.
+fn legend_size(widths: &[u32], columns: usize) -> (u32, u32) {
+    let columns = columns.max(1);
+    let rows = widths.len().div_ceil(columns) as u32;
+    let column_widths: u32 = (0..columns)
+        .map(|c| {
+            let text = widths
+                .iter()
+                .skip(c)
+                .step_by(columns)
+                .max()
+                .copied()
+                .unwrap_or(0);
+            LEGEND_SAMPLE + LEGEND_GAP + text
+        })
+        .sum();
+    let gaps = LEGEND_COLUMN_GAP * (columns as u32 - 1);
+    (
+        2 * LEGEND_PAD + column_widths + gaps,
+        2 * LEGEND_PAD + rows * LEGEND_ROW - 6,
+    )
+}
+
+/// How many sampled points of the lines fall into `placement`'s box (grown by the line
+/// width): every segment is sampled at least once per pixel, so a line crossing the box
+/// counts even where it has no data point inside.
+fn legend_hits(
+    placement: &LegendPlacement,
+    plot: (u32, u32),
+    xr: &std::ops::Range<f64>,
+    series: &[Series],
+) -> usize {
+    let yr = &placement.y_range;
+    let mut hits = 0;
+    for s in series {
+        for run in finite_runs(&s.x, &s.y) {
+            let px: Vec<(f64, f64)> = run.iter().map(|&p| plot_pixel(plot, xr, yr, p)).collect();
+            if let [only] = px.as_slice() {
+                hits += usize::from(placement.covers(only.0, only.1, 3.0));
+            }
+            for pair in px.windows(2) {
+                let ((x0, y0), (x1, y1)) = (pair[0], pair[1]);
+                let steps = ((x1 - x0).abs().max((y1 - y0).abs()).ceil() as usize).clamp(1, 10_000);
+                for k in 0..=steps {
+                    let f = k as f64 / steps as f64;
+                    let (x, y) = (x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+                    hits += usize::from(placement.covers(x, y, 3.0));
+                }
+            }
+        }
+    }
+    hits
+}
+
+/// Where the legend of `series` goes in a plotting area of `plot` pixels showing `xr` by
+/// `yr`; `widths` are the pixel widths of the entries' texts.
+///
+/// The box goes in the first of the positions upper right, upper left, lower right, lower
+/// left, upper centre, lower centre, middle right and middle left that no line passes
+/// through, first as one column, then as two. If every position touches the data, the
+/// vertical range is extended upwards (by at most [`LEGEND_MAX_HEADROOM`] of the plot)
+/// so that the legend sits above the data, in the upper position with the fewest data;
+/// a plot too small for that gets the position with the fewest data.
+pub fn place_legend(
+    plot: (u32, u32),
+    widths: &[u32],
+    xr: &std::ops::Range<f64>,
+    yr: &std::ops::Range<f64>,
+    series: &[Series],
+) -> LegendPlacement {
+    let (pw, ph) = (plot.0 as i32, plot.1 as i32);
+    let candidates = |columns: usize, yr: &std::ops::Range<f64>| {
+        let (w, h) = legend_size(widths, columns);
+        let (w_, h_) = (w as i32, h as i32);
+        let (left, right, centre) = (LEGEND_OFFSET, pw - LEGEND_OFFSET - w_, (pw - w_) / 2);
+        let (top, bottom, middle) = (LEGEND_OFFSET, ph - LEGEND_OFFSET - h_, (ph - h_) / 2);
+        [
+            (right, top),
+            (left, top),
+            (right, bottom),
+            (left, bottom),
+            (centre, top),
+            (centre, bottom),
+            (right, middle),
+            (left, middle),
+        ]
+        .map(|(x, y)| LegendPlacement {
+            x,
+            y,
+            width: w,
+            height: h,
+            columns,
+            y_range: yr.clone(),
+        })
+    };
+    let fits = |p: &LegendPlacement| p.x >= 0 && p.y >= 0;
+    let two = widths.len() > 1;
+    for columns in if two { vec![1, 2] } else { vec![1] } {
+        if let Some(p) = candidates(columns, yr)
+            .into_iter()
+            .filter(fits)
+            .find(|p| legend_hits(p, plot, xr, series) == 0)
+        {
+            return p;
+        }
+    }
+    // Make room above the data, with the lower legend (two columns if they fit).
+    let columns = if two && legend_size(widths, 2).0 as i32 + 2 * LEGEND_OFFSET <= pw {
+        2
+    } else {
+        1
+    };
+    let (_, h) = legend_size(widths, columns);
+    let share = (h as f64 + 2.0 * LEGEND_OFFSET as f64 + 4.0) / ph.max(1) as f64;
+    if share < LEGEND_MAX_HEADROOM {
+        let span = yr.end - yr.start;
+        let extended = yr.start..yr.start + span / (1.0 - share);
+        if let Some(p) = candidates(columns, &extended)
+            .into_iter()
+            .filter(|p| p.y == LEGEND_OFFSET && fits(p))
+            .min_by_key(|p| legend_hits(p, plot, xr, series))
+        {
+            return p;
+        }
+    }
+    candidates(1, yr)
+        .into_iter()
+        .min_by_key(|p| legend_hits(p, plot, xr, series))
+        .expect("eight candidates")
 }
 
 /// Draw a grid of line panels into `stem.png` and `stem.svg`.
@@ -516,24 +822,41 @@ fn draw_lines<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Draw the figure title in the top band; returns the area below it.
+/// Draw the figure title in the top band, set by [`title_layout`] to fit the canvas
+/// width; returns the area below it.
 pub(super) fn titled<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     title: &str,
 ) -> Result<DrawingArea<DB, Shift>, String> {
     let (top, body) = root.split_vertically(TITLE_BAND);
     let (w, h) = top.dim_in_pixel();
-    let style = (FAMILY, TITLE_SIZE, FontStyle::Bold)
-        .into_font()
-        .color(&BLACK)
-        .pos(Pos::new(HPos::Center, VPos::Center));
-    top.draw(&Text::new(
-        title.to_string(),
-        (w as i32 / 2, h as i32 / 2),
-        style,
-    ))
-    .map_err(text)?;
+    let layout = title_layout(title, w);
+    let style = title_font(layout.size).pos(Pos::new(HPos::Center, VPos::Center));
+    let n = layout.lines.len() as f64;
+    // Lines 1.1 sizes apart, centred on the band as a block.
+    let step = 1.1 * layout.size as f64;
+    for (i, line) in layout.lines.iter().enumerate() {
+        let y = h as f64 / 2.0 + (i as f64 - (n - 1.0) / 2.0) * step;
+        top.draw(&Text::new(
+            line.clone(),
+            (w as i32 / 2, y.round() as i32),
+            style.clone(),
+        ))
+        .map_err(text)?;
+    }
     Ok(body)
+}
+
+/// What a legend entry shows before its text.
+#[derive(Debug, Clone, Copy)]
+enum Sample {
+    Line(Style),
+    Band(usize),
+}
+
+/// The light fill of a band of palette colour `colour`.
+fn band_fill(colour: usize) -> ShapeStyle {
+    self::colour(colour).mix(0.2).filled()
 }
 
 fn draw_panel<DB: DrawingBackend>(
@@ -550,10 +873,40 @@ fn draw_panel<DB: DrawingBackend>(
         }
     }
     let (xr, yr) = (xe.range(), ye.range());
-    let corner = quiet_corner(panel, &xr, &yr);
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, font(CAPTION_SIZE))
-        .margin(12)
+    let styles = distinct_styles(&panel.series.iter().map(|s| s.style).collect::<Vec<_>>());
+    let mut entries: Vec<(&str, Sample)> = panel
+        .series
+        .iter()
+        .zip(&styles)
+        .map(|(s, &st)| (s.label.as_str(), Sample::Line(st)))
+        .collect();
+    entries.extend(
+        panel
+            .bands
+            .iter()
+            .map(|b| (b.label.as_str(), Sample::Band(b.colour))),
+    );
+    let widths: Vec<u32> = entries
+        .iter()
+        .map(|e| text_width(e.0, LEGEND_SIZE))
+        .collect();
+    // The caption as plotters' ChartBuilder would set it, but drawn first, so that the
+    // plotting area is known (building a chart without caption draws nothing) before the
+    // legend placement decides the vertical range.
+    let body = area
+        .margin(12, 12, 12, 12)
+        .titled(&panel.title, font(CAPTION_SIZE))
+        .map_err(text)?;
+    let plot = ChartBuilder::on(&body)
+        .x_label_area_size(48)
+        .y_label_area_size(84)
+        .build_cartesian_2d(xr.clone(), yr.clone())
+        .map_err(text)?
+        .plotting_area()
+        .dim_in_pixel();
+    let placement = place_legend(plot, &widths, &xr, &yr, &panel.series);
+    let yr = placement.y_range.clone();
+    let mut chart = ChartBuilder::on(&body)
         .x_label_area_size(48)
         .y_label_area_size(84)
         .build_cartesian_2d(xr.clone(), yr.clone())
@@ -574,30 +927,88 @@ fn draw_panel<DB: DrawingBackend>(
         .axis_style(BLACK)
         .draw()
         .map_err(text)?;
-    for s in &panel.series {
-        let c = colour(s.style.colour);
-        let line = c.stroke_width(2);
-        let runs = finite_runs(&s.x, &s.y);
-        // One legend entry per series, attached to its first run (an empty one if none).
-        let first = runs.first().cloned().unwrap_or_default();
-        let annotation = draw_run(&mut chart, first, s.style.dash, line)?;
-        let dash = s.style.dash;
-        annotation
-            .label(s.label.as_str())
-            .legend(move |(x, y)| legend_line(x, y, dash, line));
-        for run in runs.into_iter().skip(1) {
-            draw_run(&mut chart, run, s.style.dash, line)?;
+    for b in &panel.bands {
+        if !(b.from.is_finite() && b.to.is_finite()) {
+            continue;
+        }
+        let (from, to) = (b.from.min(b.to).max(xr.start), b.from.max(b.to).min(xr.end));
+        if from > to {
+            continue;
+        }
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(from, yr.start), (to, yr.end)],
+                band_fill(b.colour),
+            )))
+            .map_err(text)?;
+    }
+    for (s, st) in panel.series.iter().zip(&styles) {
+        let line = colour(st.colour).stroke_width(2);
+        for run in finite_runs(&s.x, &s.y) {
+            draw_run(&mut chart, run, st.dash, line)?;
         }
     }
-    chart
-        .configure_series_labels()
-        .position(corner)
-        .label_font(font(LEGEND_SIZE))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
-        .margin(8)
-        .draw()
-        .map_err(text)?;
+    draw_legend(chart.plotting_area(), &placement, &entries)
+}
+
+/// Draw the legend box of `placement` with `entries` onto the plotting area `plot`.
+fn draw_legend<DB: DrawingBackend, C: plotters::coord::CoordTranslate>(
+    plot: &DrawingArea<DB, C>,
+    placement: &LegendPlacement,
+    entries: &[(&str, Sample)],
+) -> Result<(), String> {
+    let plot = plot.strip_coord_spec();
+    let (x0, y0) = (placement.x, placement.y);
+    let (x1, y1) = (x0 + placement.width as i32, y0 + placement.height as i32);
+    plot.draw(&Rectangle::new(
+        [(x0, y0), (x1, y1)],
+        WHITE.mix(0.85).filled(),
+    ))
+    .map_err(text)?;
+    plot.draw(&Rectangle::new(
+        [(x0, y0), (x1, y1)],
+        RGBColor(160, 160, 160),
+    ))
+    .map_err(text)?;
+    let columns = placement.columns.max(1);
+    let widths: Vec<u32> = entries
+        .iter()
+        .map(|e| text_width(e.0, LEGEND_SIZE))
+        .collect();
+    let mut left = x0 + LEGEND_PAD as i32;
+    for c in 0..columns {
+        let text_w = widths
+            .iter()
+            .skip(c)
+            .step_by(columns)
+            .max()
+            .copied()
+            .unwrap_or(0);
+        for (r, (label, sample)) in entries.iter().skip(c).step_by(columns).enumerate() {
+            let y = y0 + (LEGEND_PAD + r as u32 * LEGEND_ROW) as i32 + 8;
+            match *sample {
+                Sample::Line(st) => {
+                    let line = colour(st.colour).stroke_width(2);
+                    plot.draw(&legend_line(left, y, st.dash, line))
+                        .map_err(text)?;
+                }
+                Sample::Band(c) => {
+                    let rect = [(left, y - 7), (left + LEGEND_SAMPLE as i32, y + 7)];
+                    plot.draw(&Rectangle::new(rect, band_fill(c)))
+                        .map_err(text)?;
+                    plot.draw(&Rectangle::new(rect, colour(c).mix(0.6)))
+                        .map_err(text)?;
+                }
+            }
+            plot.draw(&Text::new(
+                label.to_string(),
+                (left + (LEGEND_SAMPLE + LEGEND_GAP) as i32, y),
+                font(LEGEND_SIZE).pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .map_err(text)?;
+        }
+        left += (LEGEND_SAMPLE + LEGEND_GAP + text_w + LEGEND_COLUMN_GAP) as i32;
+    }
     Ok(())
 }
 

@@ -3,7 +3,7 @@
 //! same four models) and 9A/9B (internal forces of the elbow flexor), each as PNG and SVG.
 
 use crate::master::output::figures::{
-    bar_figure, line_figure, scatter_figure, Bar, FigureError, Panel, Point, Series, Style,
+    bar_figure, line_figure, scatter_figure, Band, Bar, FigureError, Panel, Point, Series, Style,
 };
 use crate::master::paper::experiments::Report;
 use crate::master::trace::Trace;
@@ -53,7 +53,77 @@ fn angle_panel(r: &Report, title: &str, reference: &str, runs: &[(String, String
         x_label: "time [s]".into(),
         y_label: "elbow angle [°]".into(),
         series: s,
+        bands: Vec::new(),
     }
+}
+
+/// The interval during which the external torque of `t` departs from its initial value
+/// (the pulse of a dynamic run): from the first communication point that has the pulse
+/// to the first one after it that has not (or the end of the run).
+fn pulse(t: &Trace) -> Option<(f64, f64)> {
+    let torque = t.column("elbow.external_torque")?;
+    let base = *torque.first()?;
+    let off = |v: &f64| (v - base).abs() > 1e-9 * base.abs().max(1.0);
+    let start = torque.iter().position(off)?;
+    let end = torque[start..]
+        .iter()
+        .position(|v| !off(v))
+        .map_or(t.time.len() - 1, |k| start + k);
+    Some((t.time[start], t.time[end]))
+}
+
+/// The pulse of the dynamic runs of `movement` as a shaded band labelled `label`. Every
+/// variant has its pulse at the same time (its onset comes from the reference run), but in
+/// the torque-driven runs the external torque also carries the drive, so the interval is
+/// read from a musculoskeletal run, where it is the constant torque plus the pulse alone.
+fn pulse_band(r: &Report, movement: &str, label: &str, colour: usize) -> Option<Band> {
+    let (from, to) = ["closed_50ms", "open", "closed_25ms"]
+        .iter()
+        .filter_map(|v| r.run(&format!("dynamic_{movement}_with_{v}")))
+        .find_map(|x| pulse(&x.trace))?;
+    Some(Band {
+        label: label.into(),
+        from,
+        to,
+        colour,
+    })
+}
+
+/// Elbow angles of the four pulse runs of `variant` with both references (flexion dashed
+/// blue, extension dashed grey) and both pulse intervals shaded.
+fn pulse_panel(r: &Report, title: &str, variant: &str) -> Panel {
+    let mut p = angle_panel(
+        r,
+        title,
+        "dynamic_flexion_reference",
+        &dynamic_runs(variant),
+    );
+    if let Some(x) = r.run("dynamic_flexion_reference") {
+        p.series[0] = series(
+            &x.trace,
+            "elbow.angle",
+            "reference (flexion)",
+            Style::dashed(0),
+            true,
+        );
+    }
+    if let Some(x) = r.run("dynamic_extension_reference") {
+        p.series.insert(
+            1,
+            series(
+                &x.trace,
+                "elbow.angle",
+                "reference (extension)",
+                Style::dashed(7),
+                true,
+            ),
+        );
+    }
+    p.bands
+        .extend(pulse_band(r, "flexion", "pulse (flexion)", 9));
+    p.bands
+        .extend(pulse_band(r, "extension", "pulse (extension)", 6));
+    p
 }
 
 fn static_runs(variant: &str) -> Vec<(String, String)> {
@@ -173,24 +243,7 @@ pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
             &bars,
         )?;
         written.push("fig7a_velocity_quotients".into());
-        let mut p = angle_panel(
-            r,
-            "elbow angle",
-            "dynamic_flexion_reference",
-            &dynamic_runs("closed_50ms"),
-        );
-        if let Some(x) = r.run("dynamic_extension_reference") {
-            p.series.insert(
-                1,
-                series(
-                    &x.trace,
-                    "elbow.angle",
-                    "reference (extension)",
-                    Style::dashed(0),
-                    true,
-                ),
-            );
-        }
+        let p = pulse_panel(r, "elbow angle", "closed_50ms");
         line_figure(
             &dir.join("fig7b_pulses"),
             "Figure 7B: torque pulses, closed loop (50 ms)",
@@ -205,7 +258,7 @@ pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
             ("torque_feedback", "D  torque-driven, 100 ms feedback"),
         ]
         .iter()
-        .map(|(v, t)| angle_panel(r, t, "dynamic_flexion_reference", &dynamic_runs(v)))
+        .map(|(v, t)| pulse_panel(r, t, v))
         .collect();
         line_figure(
             &dir.join("fig8_pulses_comparison"),
@@ -240,6 +293,15 @@ pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
                 series(&q.trace, col, "unperturbed", Style::dashed(0), deg),
                 series(&p.trace, col, "perturbed", Style::solid(1), deg),
             ],
+            bands: pulse(&p.trace)
+                .map(|(from, to)| Band {
+                    label: "pulse".into(),
+                    from,
+                    to,
+                    colour: 9,
+                })
+                .into_iter()
+                .collect(),
         };
         let mut stim = pair(
             "Elbow_flexor.u_seen",
