@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{ff59a46d-048a-a845-ccd2-2090625440a4}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{0f6acd3e-25f2-b51e-1bc0-81bcf28c7661}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Arm26" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivative="false" />
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit />
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1" />
     </Unit>
@@ -10,9 +13,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1" />
+      <DisplayUnit name="deg" factor="57.29577951308232" />
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1" />
+      <DisplayUnit name="deg/s" factor="57.29577951308232" />
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1" />
@@ -59,23 +64,23 @@
     <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">
       <Real unit="s" />
     </ScalarVariable>
-    <ScalarVariable name="Shoulder_Anteversion.u" valueReference="1" description="neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)" causality="input" variability="continuous">
-      <Real min="0" max="1" start="0.05" />
+    <ScalarVariable name="Shoulder_Anteversion.u" valueReference="1" description="neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0.05" />
     </ScalarVariable>
-    <ScalarVariable name="Shoulder_Retroversion.u" valueReference="2" description="neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)" causality="input" variability="continuous">
-      <Real min="0" max="1" start="0.05" />
+    <ScalarVariable name="Shoulder_Retroversion.u" valueReference="2" description="neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0.05" />
     </ScalarVariable>
-    <ScalarVariable name="Elbow_flexor.u" valueReference="3" description="neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)" causality="input" variability="continuous">
-      <Real min="0" max="1" start="0.0581938922" />
+    <ScalarVariable name="Elbow_flexor.u" valueReference="3" description="neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0.0581938922" />
     </ScalarVariable>
-    <ScalarVariable name="Elbow_extensor.u" valueReference="4" description="neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)" causality="input" variability="continuous">
-      <Real min="0" max="1" start="0.1" />
+    <ScalarVariable name="Elbow_extensor.u" valueReference="4" description="neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0.1" />
     </ScalarVariable>
-    <ScalarVariable name="biart_flexor.u" valueReference="5" description="neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)" causality="input" variability="continuous">
-      <Real min="0" max="1" start="0.1" />
+    <ScalarVariable name="biart_flexor.u" valueReference="5" description="neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0.1" />
     </ScalarVariable>
-    <ScalarVariable name="biart_extensor.u" valueReference="6" description="neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)" causality="input" variability="continuous">
-      <Real min="0" max="1" start="0.1" />
+    <ScalarVariable name="biart_extensor.u" valueReference="6" description="neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="1" start="0.1" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.external_torque" valueReference="7" description="external torque on the joint (perturbation, exoskeleton), flexion positive" causality="input" variability="continuous">
       <Real unit="N.m" min="-1000" max="1000" start="0" />
@@ -96,16 +101,16 @@
       <Real unit="kg.m2" min="-10" max="10" start="0" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.angle" valueReference="100" description="joint angle, flexion (anteversion) positive" causality="output" variability="continuous">
-      <Real unit="rad" />
+      <Real unit="rad" displayUnit="deg" />
     </ScalarVariable>
     <ScalarVariable name="elbow.angle" valueReference="101" description="joint angle, flexion (anteversion) positive" causality="output" variability="continuous">
-      <Real unit="rad" />
+      <Real unit="rad" displayUnit="deg" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.velocity" valueReference="102" description="joint angular velocity" causality="output" variability="continuous">
-      <Real unit="rad/s" />
+      <Real unit="rad/s" displayUnit="deg/s" />
     </ScalarVariable>
     <ScalarVariable name="elbow.velocity" valueReference="103" description="joint angular velocity" causality="output" variability="continuous">
-      <Real unit="rad/s" />
+      <Real unit="rad/s" displayUnit="deg/s" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.acceleration" valueReference="104" description="joint angular acceleration" causality="output" variability="continuous">
       <Real unit="rad/s2" />
@@ -138,13 +143,13 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.u_seen" valueReference="1000" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.gamma" valueReference="1001" description="Hatze gamma (relative free Ca2+ concentration)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.activation" valueReference="1002" description="activity q that drives the CE" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.l_CE" valueReference="1003" description="contractile element length" causality="output" variability="continuous">
       <Real unit="m" />
@@ -174,7 +179,7 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.F_isom" valueReference="1012" description="isometric force-length factor" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.moment_arm_shoulder" valueReference="1013" description="moment arm about the shoulder, positive = anteverting" causality="output" variability="continuous">
       <Real unit="m" />
@@ -201,13 +206,13 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.u_seen" valueReference="1100" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.gamma" valueReference="1101" description="Hatze gamma (relative free Ca2+ concentration)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.activation" valueReference="1102" description="activity q that drives the CE" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.l_CE" valueReference="1103" description="contractile element length" causality="output" variability="continuous">
       <Real unit="m" />
@@ -237,7 +242,7 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_isom" valueReference="1112" description="isometric force-length factor" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.moment_arm_shoulder" valueReference="1113" description="moment arm about the shoulder, positive = anteverting" causality="output" variability="continuous">
       <Real unit="m" />
@@ -264,13 +269,13 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.u_seen" valueReference="1200" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.gamma" valueReference="1201" description="Hatze gamma (relative free Ca2+ concentration)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.activation" valueReference="1202" description="activity q that drives the CE" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.l_CE" valueReference="1203" description="contractile element length" causality="output" variability="continuous">
       <Real unit="m" />
@@ -300,7 +305,7 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_isom" valueReference="1212" description="isometric force-length factor" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.moment_arm_shoulder" valueReference="1213" description="moment arm about the shoulder, positive = anteverting" causality="output" variability="continuous">
       <Real unit="m" />
@@ -327,13 +332,13 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.u_seen" valueReference="1300" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.gamma" valueReference="1301" description="Hatze gamma (relative free Ca2+ concentration)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.activation" valueReference="1302" description="activity q that drives the CE" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.l_CE" valueReference="1303" description="contractile element length" causality="output" variability="continuous">
       <Real unit="m" />
@@ -363,7 +368,7 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_isom" valueReference="1312" description="isometric force-length factor" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.moment_arm_shoulder" valueReference="1313" description="moment arm about the shoulder, positive = anteverting" causality="output" variability="continuous">
       <Real unit="m" />
@@ -390,13 +395,13 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.u_seen" valueReference="1400" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.gamma" valueReference="1401" description="Hatze gamma (relative free Ca2+ concentration)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.activation" valueReference="1402" description="activity q that drives the CE" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.l_CE" valueReference="1403" description="contractile element length" causality="output" variability="continuous">
       <Real unit="m" />
@@ -426,7 +431,7 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_isom" valueReference="1412" description="isometric force-length factor" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.moment_arm_shoulder" valueReference="1413" description="moment arm about the shoulder, positive = anteverting" causality="output" variability="continuous">
       <Real unit="m" />
@@ -453,13 +458,13 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.u_seen" valueReference="1500" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.gamma" valueReference="1501" description="Hatze gamma (relative free Ca2+ concentration)" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.activation" valueReference="1502" description="activity q that drives the CE" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.l_CE" valueReference="1503" description="contractile element length" causality="output" variability="continuous">
       <Real unit="m" />
@@ -489,7 +494,7 @@
       <Real unit="N" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_isom" valueReference="1512" description="isometric force-length factor" causality="output" variability="continuous">
-      <Real />
+      <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.moment_arm_shoulder" valueReference="1513" description="moment arm about the shoulder, positive = anteverting" causality="output" variability="continuous">
       <Real unit="m" />
@@ -525,25 +530,25 @@
       <Boolean start="true" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.locked_angle" valueReference="5010" description="shoulder anteversion angle when locked (paper: 30 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="5011" description="relative tolerance of the integrator (absolute: 1e-3 of it); reads back the tolerance in use: fmi2SetupExperiment&apos;s, clamped into this range with a warning, unless set later" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.000000000001" max="0.01" start="0.00001" />
+      <Real unit="1" min="0.000000000001" max="0.01" start="0.00001" />
     </ScalarVariable>
     <ScalarVariable name="gravity_acceleration" valueReference="5016" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" max="100" start="9.80665" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.initial_angle" valueReference="5012" description="initial shoulder angle (ignored when locked)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.5235987755982988" />
     </ScalarVariable>
     <ScalarVariable name="elbow.initial_angle" valueReference="5013" description="initial elbow flexion angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.0471975511965976" />
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="1.0471975511965976" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.initial_velocity" valueReference="5014" description="initial shoulder velocity (ignored when locked)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-100" max="100" start="0" />
+      <Real unit="rad/s" displayUnit="deg/s" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="elbow.initial_velocity" valueReference="5015" description="initial elbow velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-100" max="100" start="0" />
+      <Real unit="rad/s" displayUnit="deg/s" min="-100" max="100" start="0" />
     </ScalarVariable>
     <ScalarVariable name="shoulder.damping" valueReference="5017" description="passive viscous shoulder damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="-100" max="100" start="0" />
@@ -588,55 +593,55 @@
       <Real unit="m" min="0.001" max="1" start="0.134" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_W_des" valueReference="6002" description="Shoulder_Anteversion: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_W_asc" valueReference="6003" description="Shoulder_Anteversion: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.nu_CE_des" valueReference="6004" description="Shoulder_Anteversion: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="1.5" />
+      <Real unit="1" min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.nu_CE_asc" valueReference="6005" description="Shoulder_Anteversion: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.A_rel0" valueReference="6006" description="Shoulder_Anteversion: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="10" start="0.2" />
+      <Real unit="1" min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.B_rel0" valueReference="6007" description="Shoulder_Anteversion: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.S_e" valueReference="6008" description="Shoulder_Anteversion: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="100" start="2" />
+      <Real unit="1" min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.F_e" valueReference="6009" description="Shoulder_Anteversion: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="1.5" />
+      <Real unit="1" min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.L_PEE0" valueReference="6010" description="Shoulder_Anteversion: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="0.95" />
+      <Real unit="1" min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.nu_PEE" valueReference="6011" description="Shoulder_Anteversion: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="2.5" />
+      <Real unit="1" min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.F_PEE_rel" valueReference="6012" description="Shoulder_Anteversion: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="2" />
+      <Real unit="1" min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.l_SEE0" valueReference="6013" description="Shoulder_Anteversion: SEE rest length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.039" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_U_SEE_nll" valueReference="6014" description="Shoulder_Anteversion: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.0425" />
+      <Real unit="1" min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_U_SEE_l" valueReference="6015" description="Shoulder_Anteversion: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.017" />
+      <Real unit="1" min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.delta_F_SEE0" valueReference="6016" description="Shoulder_Anteversion: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.01" max="100000" start="335.20000000000005" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.D_SE" valueReference="6017" description="Shoulder_Anteversion: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.3" />
+      <Real unit="1" min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.R_SE" valueReference="6018" description="Shoulder_Anteversion: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01" />
+      <Real unit="1" min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_m" valueReference="6050" description="Shoulder_Anteversion: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.1" max="100" start="11.3" />
@@ -648,13 +653,13 @@
       <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_k" valueReference="6053" description="Shoulder_Anteversion: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="2.9" />
+      <Real unit="1" min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.q0" valueReference="6054" description="Shoulder_Anteversion: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="0.5" start="0.005" />
+      <Real unit="1" min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.hatze_nu" valueReference="6055" description="Shoulder_Anteversion: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_max" valueReference="6100" description="Shoulder_Retroversion: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="100000" start="1207" />
@@ -663,55 +668,55 @@
       <Real unit="m" min="0.001" max="1" start="0.14" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_W_des" valueReference="6102" description="Shoulder_Retroversion: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_W_asc" valueReference="6103" description="Shoulder_Retroversion: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.nu_CE_des" valueReference="6104" description="Shoulder_Retroversion: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="1.5" />
+      <Real unit="1" min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.nu_CE_asc" valueReference="6105" description="Shoulder_Retroversion: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.A_rel0" valueReference="6106" description="Shoulder_Retroversion: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="10" start="0.2" />
+      <Real unit="1" min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.B_rel0" valueReference="6107" description="Shoulder_Retroversion: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.S_e" valueReference="6108" description="Shoulder_Retroversion: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="100" start="2" />
+      <Real unit="1" min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_e" valueReference="6109" description="Shoulder_Retroversion: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="1.5" />
+      <Real unit="1" min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.L_PEE0" valueReference="6110" description="Shoulder_Retroversion: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="0.95" />
+      <Real unit="1" min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.nu_PEE" valueReference="6111" description="Shoulder_Retroversion: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="2.5" />
+      <Real unit="1" min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.F_PEE_rel" valueReference="6112" description="Shoulder_Retroversion: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="2" />
+      <Real unit="1" min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.l_SEE0" valueReference="6113" description="Shoulder_Retroversion: SEE rest length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.066" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_U_SEE_nll" valueReference="6114" description="Shoulder_Retroversion: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.0425" />
+      <Real unit="1" min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_U_SEE_l" valueReference="6115" description="Shoulder_Retroversion: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.017" />
+      <Real unit="1" min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.delta_F_SEE0" valueReference="6116" description="Shoulder_Retroversion: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.01" max="100000" start="482.8" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.D_SE" valueReference="6117" description="Shoulder_Retroversion: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.3" />
+      <Real unit="1" min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.R_SE" valueReference="6118" description="Shoulder_Retroversion: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01" />
+      <Real unit="1" min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_m" valueReference="6150" description="Shoulder_Retroversion: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.1" max="100" start="11.3" />
@@ -723,13 +728,13 @@
       <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_k" valueReference="6153" description="Shoulder_Retroversion: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="2.9" />
+      <Real unit="1" min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.q0" valueReference="6154" description="Shoulder_Retroversion: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="0.5" start="0.005" />
+      <Real unit="1" min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.hatze_nu" valueReference="6155" description="Shoulder_Retroversion: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_max" valueReference="6200" description="Elbow_flexor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="100000" start="1420" />
@@ -738,55 +743,55 @@
       <Real unit="m" min="0.001" max="1" start="0.092" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_W_des" valueReference="6202" description="Elbow_flexor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_W_asc" valueReference="6203" description="Elbow_flexor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.nu_CE_des" valueReference="6204" description="Elbow_flexor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="1.5" />
+      <Real unit="1" min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.nu_CE_asc" valueReference="6205" description="Elbow_flexor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.A_rel0" valueReference="6206" description="Elbow_flexor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="10" start="0.2" />
+      <Real unit="1" min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.B_rel0" valueReference="6207" description="Elbow_flexor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.S_e" valueReference="6208" description="Elbow_flexor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="100" start="2" />
+      <Real unit="1" min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_e" valueReference="6209" description="Elbow_flexor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="1.5" />
+      <Real unit="1" min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.L_PEE0" valueReference="6210" description="Elbow_flexor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="0.95" />
+      <Real unit="1" min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.nu_PEE" valueReference="6211" description="Elbow_flexor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="2.5" />
+      <Real unit="1" min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.F_PEE_rel" valueReference="6212" description="Elbow_flexor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="2" />
+      <Real unit="1" min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.l_SEE0" valueReference="6213" description="Elbow_flexor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.182" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_U_SEE_nll" valueReference="6214" description="Elbow_flexor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.0425" />
+      <Real unit="1" min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_U_SEE_l" valueReference="6215" description="Elbow_flexor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.017" />
+      <Real unit="1" min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.delta_F_SEE0" valueReference="6216" description="Elbow_flexor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.01" max="100000" start="568" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.D_SE" valueReference="6217" description="Elbow_flexor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.3" />
+      <Real unit="1" min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.R_SE" valueReference="6218" description="Elbow_flexor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01" />
+      <Real unit="1" min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_m" valueReference="6250" description="Elbow_flexor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.1" max="100" start="11.3" />
@@ -798,13 +803,13 @@
       <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_k" valueReference="6253" description="Elbow_flexor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="2.9" />
+      <Real unit="1" min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.q0" valueReference="6254" description="Elbow_flexor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="0.5" start="0.005" />
+      <Real unit="1" min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.hatze_nu" valueReference="6255" description="Elbow_flexor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_max" valueReference="6300" description="Elbow_extensor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="100000" start="1550" />
@@ -813,55 +818,55 @@
       <Real unit="m" min="0.001" max="1" start="0.093" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_W_des" valueReference="6302" description="Elbow_extensor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_W_asc" valueReference="6303" description="Elbow_extensor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.nu_CE_des" valueReference="6304" description="Elbow_extensor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="1.5" />
+      <Real unit="1" min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.nu_CE_asc" valueReference="6305" description="Elbow_extensor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.A_rel0" valueReference="6306" description="Elbow_extensor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="10" start="0.2" />
+      <Real unit="1" min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.B_rel0" valueReference="6307" description="Elbow_extensor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.S_e" valueReference="6308" description="Elbow_extensor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="100" start="2" />
+      <Real unit="1" min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_e" valueReference="6309" description="Elbow_extensor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="1.5" />
+      <Real unit="1" min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.L_PEE0" valueReference="6310" description="Elbow_extensor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="0.95" />
+      <Real unit="1" min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.nu_PEE" valueReference="6311" description="Elbow_extensor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="2.5" />
+      <Real unit="1" min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.F_PEE_rel" valueReference="6312" description="Elbow_extensor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="2" />
+      <Real unit="1" min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.l_SEE0" valueReference="6313" description="Elbow_extensor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.187" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_U_SEE_nll" valueReference="6314" description="Elbow_extensor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.0425" />
+      <Real unit="1" min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_U_SEE_l" valueReference="6315" description="Elbow_extensor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.017" />
+      <Real unit="1" min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.delta_F_SEE0" valueReference="6316" description="Elbow_extensor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.01" max="100000" start="620" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.D_SE" valueReference="6317" description="Elbow_extensor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.3" />
+      <Real unit="1" min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.R_SE" valueReference="6318" description="Elbow_extensor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01" />
+      <Real unit="1" min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_m" valueReference="6350" description="Elbow_extensor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.1" max="100" start="11.3" />
@@ -873,13 +878,13 @@
       <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_k" valueReference="6353" description="Elbow_extensor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="2.9" />
+      <Real unit="1" min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.q0" valueReference="6354" description="Elbow_extensor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="0.5" start="0.005" />
+      <Real unit="1" min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.hatze_nu" valueReference="6355" description="Elbow_extensor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_max" valueReference="6400" description="biart_flexor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="100000" start="414" />
@@ -888,55 +893,55 @@
       <Real unit="m" min="0.001" max="1" start="0.151" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_W_des" valueReference="6402" description="biart_flexor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_W_asc" valueReference="6403" description="biart_flexor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.nu_CE_des" valueReference="6404" description="biart_flexor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="1.5" />
+      <Real unit="1" min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.nu_CE_asc" valueReference="6405" description="biart_flexor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.A_rel0" valueReference="6406" description="biart_flexor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="10" start="0.2" />
+      <Real unit="1" min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.B_rel0" valueReference="6407" description="biart_flexor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.S_e" valueReference="6408" description="biart_flexor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="100" start="2" />
+      <Real unit="1" min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_e" valueReference="6409" description="biart_flexor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="1.5" />
+      <Real unit="1" min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.L_PEE0" valueReference="6410" description="biart_flexor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="0.95" />
+      <Real unit="1" min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.nu_PEE" valueReference="6411" description="biart_flexor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="2.5" />
+      <Real unit="1" min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.F_PEE_rel" valueReference="6412" description="biart_flexor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="2" />
+      <Real unit="1" min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.l_SEE0" valueReference="6413" description="biart_flexor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.245" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_U_SEE_nll" valueReference="6414" description="biart_flexor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.0425" />
+      <Real unit="1" min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_U_SEE_l" valueReference="6415" description="biart_flexor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.017" />
+      <Real unit="1" min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.delta_F_SEE0" valueReference="6416" description="biart_flexor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.01" max="100000" start="165.60000000000002" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.D_SE" valueReference="6417" description="biart_flexor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.3" />
+      <Real unit="1" min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.R_SE" valueReference="6418" description="biart_flexor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01" />
+      <Real unit="1" min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_m" valueReference="6450" description="biart_flexor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.1" max="100" start="11.3" />
@@ -948,13 +953,13 @@
       <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_k" valueReference="6453" description="biart_flexor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="2.9" />
+      <Real unit="1" min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.q0" valueReference="6454" description="biart_flexor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="0.5" start="0.005" />
+      <Real unit="1" min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="biart_flexor.hatze_nu" valueReference="6455" description="biart_flexor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_max" valueReference="6500" description="biart_extensor: maximum isometric CE force" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="100000" start="603" />
@@ -963,55 +968,55 @@
       <Real unit="m" min="0.001" max="1" start="0.152" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_W_des" valueReference="6502" description="biart_extensor: width of the descending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_W_asc" valueReference="6503" description="biart_extensor: width of the ascending force-length limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="10" start="0.45" />
+      <Real unit="1" min="0.01" max="10" start="0.45" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.nu_CE_des" valueReference="6504" description="biart_extensor: exponent of the descending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="1.5" />
+      <Real unit="1" min="0.1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.nu_CE_asc" valueReference="6505" description="biart_extensor: exponent of the ascending limb" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.A_rel0" valueReference="6506" description="biart_extensor: Hill constant A_rel,0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.001" max="10" start="0.2" />
+      <Real unit="1" min="0.001" max="10" start="0.2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.B_rel0" valueReference="6507" description="biart_extensor: Hill constant B_rel,0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.001" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.S_e" valueReference="6508" description="biart_extensor: eccentric/concentric slope ratio at v = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="100" start="2" />
+      <Real unit="1" min="0.1" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_e" valueReference="6509" description="biart_extensor: eccentric force asymptote factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="1.5" />
+      <Real unit="1" min="1" max="10" start="1.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.L_PEE0" valueReference="6510" description="biart_extensor: PEE rest length relative to l_CE_opt" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="0.95" />
+      <Real unit="1" min="0.1" max="10" start="0.95" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.nu_PEE" valueReference="6511" description="biart_extensor: PEE exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="2.5" />
+      <Real unit="1" min="0.1" max="10" start="2.5" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.F_PEE_rel" valueReference="6512" description="biart_extensor: PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="100" start="2" />
+      <Real unit="1" min="0" max="100" start="2" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.l_SEE0" valueReference="6513" description="biart_extensor: SEE rest length" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" max="1" start="0.26" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_U_SEE_nll" valueReference="6514" description="biart_extensor: relative SEE stretch at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.0425" />
+      <Real unit="1" min="0.0001" max="1" start="0.0425" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_U_SEE_l" valueReference="6515" description="biart_extensor: relative SEE stretch of the linear region" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="1" start="0.017" />
+      <Real unit="1" min="0.0001" max="1" start="0.017" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.delta_F_SEE0" valueReference="6516" description="biart_extensor: SEE force at the end of the toe region" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.01" max="100000" start="241.20000000000002" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.D_SE" valueReference="6517" description="biart_extensor: SDE damping scale" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.3" />
+      <Real unit="1" min="0" max="10" start="0.3" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.R_SE" valueReference="6518" description="biart_extensor: SDE offset" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.01" />
+      <Real unit="1" min="0" max="1" start="0.01" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_m" valueReference="6550" description="biart_extensor: Hatze rate constant m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.1" max="100" start="11.3" />
@@ -1023,13 +1028,13 @@
       <Real unit="l/mol" min="100" max="10000000" start="52700" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_k" valueReference="6553" description="biart_extensor: Hatze length constant k" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1" max="10" start="2.9" />
+      <Real unit="1" min="1" max="10" start="2.9" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.q0" valueReference="6554" description="biart_extensor: minimum activity q0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0001" max="0.5" start="0.005" />
+      <Real unit="1" min="0.0001" max="0.5" start="0.005" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.hatze_nu" valueReference="6555" description="biart_extensor: Hatze exponent nu" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.1" max="10" start="3" />
+      <Real unit="1" min="0.1" max="10" start="3" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1176,146 +1181,146 @@
       <Unknown index="153" dependencies="" />
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="14" />
-      <Unknown index="15" />
-      <Unknown index="16" />
-      <Unknown index="17" />
-      <Unknown index="18" />
-      <Unknown index="19" />
-      <Unknown index="20" />
-      <Unknown index="21" />
-      <Unknown index="22" />
-      <Unknown index="23" />
-      <Unknown index="24" />
-      <Unknown index="25" />
-      <Unknown index="26" />
-      <Unknown index="27" />
-      <Unknown index="28" />
-      <Unknown index="29" />
-      <Unknown index="30" />
-      <Unknown index="31" />
-      <Unknown index="32" />
-      <Unknown index="33" />
-      <Unknown index="34" />
-      <Unknown index="35" />
-      <Unknown index="36" />
-      <Unknown index="37" />
-      <Unknown index="38" />
-      <Unknown index="39" />
-      <Unknown index="40" />
-      <Unknown index="41" />
-      <Unknown index="42" />
-      <Unknown index="43" />
-      <Unknown index="44" />
-      <Unknown index="45" />
-      <Unknown index="46" />
-      <Unknown index="47" />
-      <Unknown index="48" />
-      <Unknown index="49" />
-      <Unknown index="50" />
-      <Unknown index="51" />
-      <Unknown index="52" />
-      <Unknown index="53" />
-      <Unknown index="54" />
-      <Unknown index="55" />
-      <Unknown index="56" />
-      <Unknown index="57" />
-      <Unknown index="58" />
-      <Unknown index="59" />
-      <Unknown index="60" />
-      <Unknown index="61" />
-      <Unknown index="62" />
-      <Unknown index="63" />
-      <Unknown index="64" />
-      <Unknown index="65" />
-      <Unknown index="66" />
-      <Unknown index="67" />
-      <Unknown index="68" />
-      <Unknown index="69" />
-      <Unknown index="70" />
-      <Unknown index="71" />
-      <Unknown index="72" />
-      <Unknown index="73" />
-      <Unknown index="74" />
-      <Unknown index="75" />
-      <Unknown index="76" />
-      <Unknown index="77" />
-      <Unknown index="78" />
-      <Unknown index="79" />
-      <Unknown index="80" />
-      <Unknown index="81" />
-      <Unknown index="82" />
-      <Unknown index="83" />
-      <Unknown index="84" />
-      <Unknown index="85" />
-      <Unknown index="86" />
-      <Unknown index="87" />
-      <Unknown index="88" />
-      <Unknown index="89" />
-      <Unknown index="90" />
-      <Unknown index="91" />
-      <Unknown index="92" />
-      <Unknown index="93" />
-      <Unknown index="94" />
-      <Unknown index="95" />
-      <Unknown index="96" />
-      <Unknown index="97" />
-      <Unknown index="98" />
-      <Unknown index="99" />
-      <Unknown index="100" />
-      <Unknown index="101" />
-      <Unknown index="102" />
-      <Unknown index="103" />
-      <Unknown index="104" />
-      <Unknown index="105" />
-      <Unknown index="106" />
-      <Unknown index="107" />
-      <Unknown index="108" />
-      <Unknown index="109" />
-      <Unknown index="110" />
-      <Unknown index="111" />
-      <Unknown index="112" />
-      <Unknown index="113" />
-      <Unknown index="114" />
-      <Unknown index="115" />
-      <Unknown index="116" />
-      <Unknown index="117" />
-      <Unknown index="118" />
-      <Unknown index="119" />
-      <Unknown index="120" />
-      <Unknown index="121" />
-      <Unknown index="122" />
-      <Unknown index="123" />
-      <Unknown index="124" />
-      <Unknown index="125" />
-      <Unknown index="126" />
-      <Unknown index="127" />
-      <Unknown index="128" />
-      <Unknown index="129" />
-      <Unknown index="130" />
-      <Unknown index="131" />
-      <Unknown index="132" />
-      <Unknown index="133" />
-      <Unknown index="134" />
-      <Unknown index="135" />
-      <Unknown index="136" />
-      <Unknown index="137" />
-      <Unknown index="138" />
-      <Unknown index="139" />
-      <Unknown index="140" />
-      <Unknown index="141" />
-      <Unknown index="142" />
-      <Unknown index="143" />
-      <Unknown index="144" />
-      <Unknown index="145" />
-      <Unknown index="146" />
-      <Unknown index="147" />
-      <Unknown index="148" />
-      <Unknown index="149" />
-      <Unknown index="150" />
-      <Unknown index="151" />
-      <Unknown index="152" />
-      <Unknown index="153" />
+      <Unknown index="14" dependencies="154 157 160" />
+      <Unknown index="15" dependencies="161" />
+      <Unknown index="16" dependencies="154 162" />
+      <Unknown index="17" dependencies="163" />
+      <Unknown index="18" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="20" dependencies="2 3 6 7 154 156 157 160 161 162 163 169 170 173 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="21" dependencies="4 5 6 7 154 156 157 160 161 162 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="28" dependencies="2" />
+      <Unknown index="29" dependencies="2" />
+      <Unknown index="30" dependencies="2 154 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
+      <Unknown index="31" dependencies="2 154 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
+      <Unknown index="32" dependencies="2 154 156 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="33" dependencies="154 157 160 169" />
+      <Unknown index="34" dependencies="154 160 162 169" />
+      <Unknown index="35" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="36" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="37" dependencies="2 154 156 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
+      <Unknown index="38" dependencies="2 154 156 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
+      <Unknown index="39" dependencies="2 154 156 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="40" dependencies="2 154 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
+      <Unknown index="41" dependencies="154 157 160 169" />
+      <Unknown index="42" dependencies="" />
+      <Unknown index="43" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="44" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="45" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="46" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="47" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="48" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
+      <Unknown index="49" dependencies="3" />
+      <Unknown index="50" dependencies="3" />
+      <Unknown index="51" dependencies="3 154 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
+      <Unknown index="52" dependencies="3 154 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
+      <Unknown index="53" dependencies="3 154 156 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="54" dependencies="154 157 160 169" />
+      <Unknown index="55" dependencies="154 160 162 169" />
+      <Unknown index="56" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="57" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="58" dependencies="3 154 156 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
+      <Unknown index="59" dependencies="3 154 156 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
+      <Unknown index="60" dependencies="3 154 156 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="61" dependencies="3 154 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
+      <Unknown index="62" dependencies="154 157 160 169" />
+      <Unknown index="63" dependencies="" />
+      <Unknown index="64" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="65" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="66" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="67" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="68" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="69" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
+      <Unknown index="70" dependencies="4" />
+      <Unknown index="71" dependencies="4" />
+      <Unknown index="72" dependencies="4 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
+      <Unknown index="73" dependencies="4 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
+      <Unknown index="74" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="75" dependencies="161 169 170 173" />
+      <Unknown index="76" dependencies="161 163 169 170 173" />
+      <Unknown index="77" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="78" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="79" dependencies="4 156 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
+      <Unknown index="80" dependencies="4 156 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
+      <Unknown index="81" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="82" dependencies="4 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
+      <Unknown index="83" dependencies="" />
+      <Unknown index="84" dependencies="161 169 170 173" />
+      <Unknown index="85" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="86" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="87" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="88" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="89" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="90" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
+      <Unknown index="91" dependencies="5" />
+      <Unknown index="92" dependencies="5" />
+      <Unknown index="93" dependencies="5 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
+      <Unknown index="94" dependencies="5 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
+      <Unknown index="95" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="96" dependencies="161 169 170 173" />
+      <Unknown index="97" dependencies="161 163 169 170 173" />
+      <Unknown index="98" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="99" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="100" dependencies="5 156 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
+      <Unknown index="101" dependencies="5 156 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
+      <Unknown index="102" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="103" dependencies="5 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
+      <Unknown index="104" dependencies="" />
+      <Unknown index="105" dependencies="161 169 170 173" />
+      <Unknown index="106" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="107" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="108" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="109" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="110" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="111" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
+      <Unknown index="112" dependencies="6" />
+      <Unknown index="113" dependencies="6" />
+      <Unknown index="114" dependencies="6 154 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
+      <Unknown index="115" dependencies="6 154 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
+      <Unknown index="116" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="117" dependencies="154 157 160 161 169 170 173" />
+      <Unknown index="118" dependencies="154 157 160 161 162 163 169 170 173" />
+      <Unknown index="119" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="120" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="121" dependencies="6 154 156 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
+      <Unknown index="122" dependencies="6 154 156 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
+      <Unknown index="123" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="124" dependencies="6 154 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
+      <Unknown index="125" dependencies="154 157 160 161 169 170 173" />
+      <Unknown index="126" dependencies="154 157 160 161 169 170 173" />
+      <Unknown index="127" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="128" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="129" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="130" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="131" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="132" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
+      <Unknown index="133" dependencies="7" />
+      <Unknown index="134" dependencies="7" />
+      <Unknown index="135" dependencies="7 154 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
+      <Unknown index="136" dependencies="7 154 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
+      <Unknown index="137" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="138" dependencies="154 157 160 161 169 170 173" />
+      <Unknown index="139" dependencies="154 157 160 161 162 163 169 170 173" />
+      <Unknown index="140" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="141" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="142" dependencies="7 154 156 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
+      <Unknown index="143" dependencies="7 154 156 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
+      <Unknown index="144" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="145" dependencies="7 154 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
+      <Unknown index="146" dependencies="154 157 160 161 169 170 173" />
+      <Unknown index="147" dependencies="154 157 160 161 169 170 173" />
+      <Unknown index="148" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="149" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="150" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="151" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="152" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="153" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

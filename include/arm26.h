@@ -18,7 +18,7 @@
  * arrays passed in are only read or written during the call. */
 
 /* GUID of this build's modelDescription.xml: pass it to fmi2Instantiate. */
-#define ARM26_GUID "{ff59a46d-048a-a845-ccd2-2090625440a4}"
+#define ARM26_GUID "{0f6acd3e-25f2-b51e-1bc0-81bcf28c7661}"
 
 
 /**

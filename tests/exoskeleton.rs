@@ -35,23 +35,16 @@ fn target_dir() -> PathBuf {
 fn exo_fmu_path() -> PathBuf {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
-        let target = target_dir();
-        let out = Command::new(env!("CARGO"))
-            .args(["build", "--release", "--example", "exo_fmu", "--target-dir"])
-            .arg(&target)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .expect("run cargo build --example exo_fmu");
-        assert!(
-            out.status.success(),
-            "cargo build --release --example exo_fmu failed:\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let so = package::cdylib_in(&target.join("release"));
         let dir =
             PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("exo-{}", std::process::id()));
         let fmu = dir.join("Exoskeleton.fmu");
-        package::package(&so, &fmu).unwrap_or_else(|e| panic!("{e}"));
+        package::build_and_package(
+            env!("CARGO"),
+            Path::new(env!("CARGO_MANIFEST_DIR")),
+            &target_dir(),
+            &fmu,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
         fmu
     })
     .clone()
@@ -146,9 +139,9 @@ fn description_matches_binary_and_defaults() {
         ("time", vr::TIME),
         ("arm.angle", vr::ARM_ANGLE),
         ("arm.velocity", vr::ARM_VELOCITY),
-        ("motor_torque", vr::MOTOR_TORQUE),
+        ("motor.command", vr::MOTOR_COMMAND),
         ("interaction_torque", vr::INTERACTION_TORQUE),
-        ("motor.torque", vr::MOTOR_STATE),
+        ("motor.delivered_torque", vr::MOTOR_DELIVERED),
         ("stiffness", vr::STIFFNESS),
         ("damping", vr::DAMPING),
         ("reference_angle", vr::REFERENCE_ANGLE),
@@ -187,7 +180,7 @@ fn outputs_follow_the_equation() {
     let mut i = exo_ready(&fmu, "equation", [k, b, theta_ref, 0.0]);
     for (theta, omega, u_m) in [(0.9, 0.0, 0.0), (1.5, -2.0, 0.0), (1.0, 0.5, 1.5)] {
         i.set_real(
-            &[vr::ARM_ANGLE, vr::ARM_VELOCITY, vr::MOTOR_TORQUE],
+            &[vr::ARM_ANGLE, vr::ARM_VELOCITY, vr::MOTOR_COMMAND],
             &[theta, omega, u_m],
         )
         .expect("inputs");
@@ -205,7 +198,7 @@ fn outputs_follow_the_equation() {
     // first-order motor lag: tau_m(h) = u (1 - exp(-h/T)) from rest
     let t_m = 0.01;
     let mut i = exo_ready(&fmu, "lag", [0.0, 0.0, 0.0, t_m]);
-    i.set_real(&[vr::MOTOR_TORQUE], &[2.0]).expect("command");
+    i.set_real(&[vr::MOTOR_COMMAND], &[2.0]).expect("command");
     assert_eq!(
         get(&mut i, vr::INTERACTION_TORQUE),
         0.0,
@@ -215,12 +208,27 @@ fn outputs_follow_the_equation() {
     for n in 1..=20 {
         i.do_step((n - 1) as f64 * h, h).expect("step");
         let want = 2.0 * (1.0 - (-(n as f64) * h / t_m).exp());
-        let got = get(&mut i, vr::MOTOR_STATE);
+        let got = get(&mut i, vr::MOTOR_DELIVERED);
         assert!((got - want).abs() < 1e-12, "step {n}: {got} vs {want}");
         assert_eq!(get(&mut i, vr::INTERACTION_TORQUE), got);
     }
     assert!((get(&mut i, vr::TIME) - 0.02).abs() < 1e-15);
     i.terminate().expect("terminate");
+
+    // a command set before step mode: the motor starts in steady state, already when the
+    // initial outputs are read in Initialization Mode
+    let mut i = fmu
+        .instantiate("steady", false, false)
+        .expect("instantiate");
+    i.setup_experiment(None, 0.0, None).expect("setup");
+    i.enter_initialization_mode().expect("enter");
+    i.set_real(&[vr::MOTOR_COMMAND, vr::MOTOR_TIME_CONSTANT], &[2.0, t_m])
+        .expect("command");
+    assert_eq!(get(&mut i, vr::MOTOR_DELIVERED), 2.0);
+    i.exit_initialization_mode().expect("exit");
+    assert_eq!(get(&mut i, vr::MOTOR_DELIVERED), 2.0);
+    i.do_step(0.0, h).expect("step");
+    assert_eq!(get(&mut i, vr::MOTOR_DELIVERED), 2.0, "steady");
 }
 
 #[test]
@@ -283,15 +291,15 @@ fn refusals_are_errors_with_a_log_line() {
 fn fmu_state_round_trips_and_bad_payloads_are_refused() {
     let fmu = load_exo();
     let mut i = exo_ready(&fmu, "state", [3.0, 0.4, 1.2, 0.01]);
-    i.set_real(&[vr::ARM_ANGLE, vr::MOTOR_TORQUE], &[0.9, 2.0])
+    i.set_real(&[vr::ARM_ANGLE, vr::MOTOR_COMMAND], &[0.9, 2.0])
         .expect("inputs");
     i.do_step(0.0, 0.001).expect("step");
     let all = [
         vr::TIME,
         vr::ARM_ANGLE,
-        vr::MOTOR_TORQUE,
+        vr::MOTOR_COMMAND,
         vr::INTERACTION_TORQUE,
-        vr::MOTOR_STATE,
+        vr::MOTOR_DELIVERED,
     ];
     let read = |i: &mut Instance| all.map(|r| get(i, r));
     let saved = i.get_state().expect("get state");

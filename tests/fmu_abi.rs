@@ -313,9 +313,22 @@ fn out_of_range_stimulation_is_clamped_with_a_warning() {
     // comes with its message (FMI 2.0 §2.1.3); the categories filter debug messages only
     i.set_debug_logging(false, &["logStatusWarning"])
         .expect("categories");
-    let (s, log) = status(i.set_real(&[ARM26_VR_STIMULATION + 2], &[-3.0]));
+    let (s, log) = status(i.set_real(&[ARM26_VR_STIMULATION + 3], &[-3.0]));
     assert_eq!(s, 1, "fmi2Warning");
     assert!(log.contains("clamped to 0"), "{log}");
+    // only the first clamp of a stimulation in a run warns; fmi2Terminate counts them all
+    let (s, log) = status(i.set_real(&[ARM26_VR_STIMULATION + 2], &[-3.0]));
+    assert_eq!(
+        (s, log.as_str()),
+        (0, ""),
+        "a later clamp is counted, not logged"
+    );
+    let (s, log) = status(i.terminate());
+    assert_eq!(s, 1, "fmi2Warning with the counts");
+    assert!(
+        log.contains("Elbow_flexor.u 2 times, Elbow_extensor.u 1 time"),
+        "{log}"
+    );
     // a '%' in a message reaches the host intact (logged as "%s", text)
     expect_error(i.set_debug_logging(true, &["100%d%s%n"]), "100%d%s%n");
 }

@@ -8,7 +8,8 @@
 //!   from 0.2 s) with the delayed spindle reflex (kp = 0.3, kd = 0.03, δ = 50 ms):
 //!   u = clip(u_open + u_closed, 0, 1).
 //! - (c) `reflex+exo`: as (b), with the exoskeleton attached: θ_ref = 90° (the final
-//!   angle), stiffness k, damping b (defaults 2 N m/rad, 0.2 N m s/rad), no motor command.
+//!   angle), stiffness k, damping b (defaults 2 N m/rad, 0.2 N m s/rad), no motor command
+//!   (`motor.command` stays 0, so `motor.delivered_torque` is 0 too).
 //!
 //! Coupling (Jacobi, both FMUs step from the same communication point): the arm's
 //! `elbow.angle`, `elbow.velocity` → the exoskeleton's `arm.angle`, `arm.velocity`; the

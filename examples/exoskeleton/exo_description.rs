@@ -1,8 +1,10 @@
 //! The interface of the `Exoskeleton` FMU: its one variable table, and the
 //! `modelDescription.xml` and GUID built from it with the `fmi2-export` crate's types.
 //!
-//! - inputs: `arm.angle` θ_arm [rad], `arm.velocity` θ̇_arm [rad/s], `motor_torque` u_m [N m]
-//! - outputs: `interaction_torque` τ [N m], `motor.torque` τ_m [N m]
+//! - inputs: `arm.angle` θ_arm [rad], `arm.velocity` θ̇_arm [rad/s], `motor.command` u_m
+//!   [N m] (the commanded motor torque)
+//! - outputs: `interaction_torque` τ [N m], `motor.delivered_torque` τ_m [N m] (what the
+//!   lagging motor delivers)
 //! - parameters: `stiffness` k [N m/rad], `damping` b [N m s/rad], `reference_angle`
 //!   θ_ref [rad], `motor.time_constant` T_m [s]; independent: `time` [s]
 //!
@@ -25,12 +27,12 @@ pub mod vr {
     pub const ARM_ANGLE: u32 = 1;
     /// `arm.velocity` θ̇_arm [rad/s].
     pub const ARM_VELOCITY: u32 = 2;
-    /// `motor_torque`: the commanded motor torque u_m [N m].
-    pub const MOTOR_TORQUE: u32 = 3;
+    /// `motor.command`: the commanded motor torque u_m [N m].
+    pub const MOTOR_COMMAND: u32 = 3;
     /// `interaction_torque` τ [N m].
     pub const INTERACTION_TORQUE: u32 = 4;
-    /// `motor.torque`: the delivered motor torque τ_m, the lag state [N m].
-    pub const MOTOR_STATE: u32 = 5;
+    /// `motor.delivered_torque`: the torque the motor delivers, τ_m, the lag state [N m].
+    pub const MOTOR_DELIVERED: u32 = 5;
     /// `stiffness` k [N m/rad].
     pub const STIFFNESS: u32 = 100;
     /// `damping` b [N m s/rad].
@@ -91,29 +93,32 @@ use Causality::{Independent, Input, Output, Parameter};
 
 /// The variables, in description order (index = position + 1); one row per line.
 ///
-/// Dependencies of `interaction_torque` in step mode: τ_m is a state, so a new u_m reaches
-/// τ only at the next step, also for T_m = 0. The dependency on `motor_torque` is declared
-/// all the same: T_m is a parameter, and for T_m = 0 the motor is meant to pass u_m
-/// through; declaring one too many is safe for a master, one too few is not.
-/// `motor.torque` is the state itself: no direct dependency in step mode, u_m after
-/// initialization (τ_m = u_m).
+/// Dependencies in step mode: `interaction_torque` on the arm's angle and velocity only; τ_m
+/// is a state, so a new u_m reaches τ_m and τ at the next step, also for T_m = 0 (the
+/// command is sampled at the communication points), and `motor.delivered_torque` depends
+/// on no input directly. At initialization the motor starts in steady state, τ_m = u_m:
+/// both depend on `motor.command`, τ also on the parameters k, b and θ_ref (not on T_m).
+/// `tests/fmu_dependencies.rs` derives all of them through the FMU.
 #[rustfmt::skip]
 pub static VARIABLES: [Variable; 10] = [
+    // the independent variable as FMI 2.0 wants it, without start or initial (see the same
+    // row in crates/arm26-fmu/src/variables.rs for the FMI Library's false "Start
+    // attribute is required" error)
     Variable { name: "time", vr: TIME, causality: Independent, unit: "s", start: None, range: ANY,
         description: "simulation time" },
     Variable { name: "arm.angle", vr: ARM_ANGLE, causality: Input, unit: "rad", start: Some(0.0), range: ANY,
         description: "arm elbow angle theta_arm, flexion positive" },
     Variable { name: "arm.velocity", vr: ARM_VELOCITY, causality: Input, unit: "rad/s", start: Some(0.0), range: ANY,
         description: "arm elbow angular velocity dtheta_arm, flexion positive" },
-    Variable { name: "motor_torque", vr: MOTOR_TORQUE, causality: Input, unit: "N.m", start: Some(0.0), range: ANY,
-        description: "commanded motor torque u_m, flexion positive" },
+    Variable { name: "motor.command", vr: MOTOR_COMMAND, causality: Input, unit: "N.m", start: Some(0.0), range: ANY,
+        description: "commanded motor torque u_m, flexion positive; sampled at the communication points, it reaches the delivered torque from the next step on (set before step mode, it is delivered from the start)" },
     Variable { name: "interaction_torque", vr: INTERACTION_TORQUE,
-        causality: Output(&[ARM_ANGLE, ARM_VELOCITY, MOTOR_TORQUE],
-                          &[ARM_ANGLE, ARM_VELOCITY, MOTOR_TORQUE, STIFFNESS, DAMPING, REFERENCE_ANGLE]),
+        causality: Output(&[ARM_ANGLE, ARM_VELOCITY],
+                          &[ARM_ANGLE, ARM_VELOCITY, MOTOR_COMMAND, STIFFNESS, DAMPING, REFERENCE_ANGLE]),
         unit: "N.m", start: None, range: ANY,
         description: "torque of the exoskeleton on the arm, flexion positive: k (theta_ref - theta_arm) - b dtheta_arm + tau_m" },
-    Variable { name: "motor.torque", vr: MOTOR_STATE, causality: Output(&[], &[MOTOR_TORQUE]), unit: "N.m", start: None, range: ANY,
-        description: "delivered motor torque tau_m: T_m dtau_m/dt = u_m - tau_m (tau_m = u_m at initialization and when T_m = 0)" },
+    Variable { name: "motor.delivered_torque", vr: MOTOR_DELIVERED, causality: Output(&[], &[MOTOR_COMMAND]), unit: "N.m", start: None, range: ANY,
+        description: "torque the motor delivers, tau_m: T_m dtau_m/dt = u_m - tau_m (tau_m = u_m at initialization, and after each step when T_m = 0)" },
     Variable { name: "stiffness", vr: STIFFNESS, causality: Parameter, unit: "N.m/rad", start: Some(DEFAULT_STIFFNESS), range: NON_NEGATIVE,
         description: "spring stiffness k between reference and arm" },
     Variable { name: "damping", vr: DAMPING, causality: Parameter, unit: "N.m.s/rad", start: Some(DEFAULT_DAMPING), range: NON_NEGATIVE,
@@ -163,18 +168,18 @@ fn scalar(v: &Variable) -> ScalarVariable {
 /// The outputs with their direct dependencies within a step, or at initialization.
 fn unknowns(initial: bool) -> Unknowns {
     let index = |r: &u32| VARIABLES.iter().position(|v| v.vr == *r).map(|i| i + 1);
-    Unknowns::of(VARIABLES.iter().enumerate().filter_map(|(k, v)| {
-        match v.causality {
-            Output(step, init) => Some((
-                k + 1,
-                (if initial { init } else { step })
-                    .iter()
-                    .filter_map(index)
-                    .collect(),
-            )),
-            _ => None,
-        }
-    }))
+    Unknowns::of(
+        VARIABLES
+            .iter()
+            .enumerate()
+            .filter_map(|(k, v)| match v.causality {
+                Output(step, init) => {
+                    let deps = if initial { init } else { step };
+                    Some((k + 1, deps.iter().filter_map(index).collect()))
+                }
+                _ => None,
+            }),
+    )
 }
 
 /// The description with a given GUID.
@@ -185,6 +190,9 @@ pub fn describe(guid: &str) -> ModelDescription {
         guid: guid.into(),
         description: "1-DOF elbow exoskeleton: spring-damper to a fixed reference angle plus a first-order-lag motor torque; tau = k (theta_ref - theta_arm) + b (0 - dtheta_arm) + tau_m, flexion positive (as Arm26)".into(),
         generation_tool: "arm26 examples/exoskeleton".into(),
+        // the date of this interface, fixed: a build time would change the GUID (a
+        // fingerprint of the XML) at every build
+        generation_date_and_time: Some("2026-12-22T00:00:00Z".into()),
         variable_naming_convention: "structured".into(),
         number_of_event_indicators: 0,
         co_simulation: CoSimulation::of(MODEL_IDENTIFIER),

@@ -18,13 +18,16 @@
 //! T_m τ̇_m = u_m − τ_m                                      (τ_m = u_m if T_m = 0)
 //! ```
 //!
-//! - inputs: `arm.angle` θ_arm [rad], `arm.velocity` θ̇_arm [rad/s], `motor_torque` u_m [N m]
+//! - inputs: `arm.angle` θ_arm [rad], `arm.velocity` θ̇_arm [rad/s], `motor.command` u_m
+//!   [N m]
 //! - outputs: `interaction_torque` τ [N m] (to Arm26's `elbow.external_torque`),
-//!   `motor.torque` τ_m [N m]
+//!   `motor.delivered_torque` τ_m [N m]
 //! - parameters: `stiffness` k ≥ 0 [N m/rad], `damping` b ≥ 0 [N m s/rad],
 //!   `reference_angle` θ_ref [rad], `motor.time_constant` T_m ≥ 0 [s]
-//! - state: τ_m, set to u_m in fmi2ExitInitializationMode (the motor starts in steady
-//!   state) and advanced in fmi2DoStep with the exact solution for u_m held over the step:
+//! - state: τ_m, equal to u_m until fmi2ExitInitializationMode (the motor starts in steady
+//!   state: a command set before step mode sets τ_m too, so the initial outputs read in
+//!   Initialization Mode are those at the start), advanced in fmi2DoStep with the exact
+//!   solution for u_m held over the step:
 //!   τ_m(t + h) = u_m + (τ_m(t) − u_m) e^(−h/T_m) (τ_m(t + h) = u_m for T_m = 0).
 //!
 //! τ is algebraic in the current `arm.angle`, `arm.velocity` and τ_m, so it is evaluated at
@@ -84,8 +87,8 @@ impl Exo {
             vr::TIME => &mut self.time,
             vr::ARM_ANGLE => &mut self.arm_angle,
             vr::ARM_VELOCITY => &mut self.arm_velocity,
-            vr::MOTOR_TORQUE => &mut self.motor_command,
-            vr::MOTOR_STATE => &mut self.motor_torque,
+            vr::MOTOR_COMMAND => &mut self.motor_command,
+            vr::MOTOR_DELIVERED => &mut self.motor_torque,
             vr::STIFFNESS => &mut self.stiffness,
             vr::DAMPING => &mut self.damping,
             vr::REFERENCE_ANGLE => &mut self.reference_angle,
@@ -103,11 +106,9 @@ impl Exo {
     /// Advances τ_m by h [s] with u_m held (exact solution of the linear lag).
     fn step(&mut self, h: f64) {
         let t_m = self.motor_time_constant;
-        self.motor_torque = if t_m > 0.0 {
-            self.motor_command + (self.motor_torque - self.motor_command) * (-h / t_m).exp()
-        } else {
-            self.motor_command
-        };
+        // for T_m = 0, e^(−h/0) = 0: τ_m = u_m exactly
+        self.motor_torque =
+            self.motor_command + (self.motor_torque - self.motor_command) * (-h / t_m).exp();
         self.time += h;
     }
 }
@@ -173,8 +174,8 @@ impl Slave for Exo {
         self.stop_time = stop.unwrap_or(f64::INFINITY);
         Ok(FMI2_OK)
     }
+    /// The motor is in steady state already (τ_m = u_m: see `set_real`).
     fn exit_initialization_mode(&mut self, _: &Context) -> FmiResult {
-        self.motor_torque = self.motor_command;
         Ok(FMI2_OK)
     }
 
@@ -208,6 +209,10 @@ impl Slave for Exo {
         admissible(v, value)?;
         if let Some(x) = self.slot(r) {
             *x = value;
+        }
+        // the motor starts in steady state: before step mode, τ_m follows the command
+        if open && r == vr::MOTOR_COMMAND {
+            self.motor_torque = value;
         }
         Ok(FMI2_OK)
     }

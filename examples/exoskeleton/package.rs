@@ -1,5 +1,5 @@
-//! Packages `Exoskeleton.fmu` (used through `#[path]` by `couple.rs` and
-//! `tests/exoskeleton.rs`).
+//! Packages `Exoskeleton.fmu` (used through `#[path]` by `couple.rs`,
+//! `tests/exoskeleton.rs` and `tests/fmu_dependencies.rs`).
 //!
 //! - input: the cdylib of the `exo_fmu` example (`cargo build --release --example
 //!   exo_fmu` puts it in `<target-dir>/release/examples/libexo_fmu.so`);
@@ -20,6 +20,31 @@ pub const CDYLIB_NAME: &str = "libexo_fmu.so";
 /// `target/release` (`<profile>/examples/libexo_fmu.so`).
 pub fn cdylib_in(profile_dir: &Path) -> PathBuf {
     profile_dir.join("examples").join(CDYLIB_NAME)
+}
+
+/// Builds the `exo_fmu` cdylib with `cargo` (release, into `target_dir`, from the package
+/// at `manifest_dir`) and packages it as `out` (the tests' way to get the FMU; a no-op
+/// build when `cargo test --release` has built the example already). Returns the GUID.
+#[allow(dead_code)]
+pub fn build_and_package(
+    cargo: &str,
+    manifest_dir: &Path,
+    target_dir: &Path,
+    out: &Path,
+) -> Result<String, String> {
+    let built = std::process::Command::new(cargo)
+        .args(["build", "--release", "--example", "exo_fmu", "--target-dir"])
+        .arg(target_dir)
+        .current_dir(manifest_dir)
+        .output()
+        .map_err(|e| format!("cannot run {cargo} build --example exo_fmu: {e}"))?;
+    if !built.status.success() {
+        return Err(format!(
+            "cargo build --release --example exo_fmu failed:\n{}",
+            String::from_utf8_lossy(&built.stderr)
+        ));
+    }
+    package(&cdylib_in(&target_dir.join("release")), out)
 }
 
 /// Writes `out` (creating its directory): `modelDescription.xml` and the shared library

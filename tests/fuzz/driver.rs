@@ -326,6 +326,10 @@ struct Slot {
     sh: Shadow,
     fatal: bool,
     hook: bool,
+    /// Per variable (index in `Model::vars`): whether the FMU has warned of a clamp of it in
+    /// this run (None: unknown). Only the first clamp of a stimulation after
+    /// fmi2Instantiate or fmi2Reset warns; FMU states do not save it.
+    clamp_warned: Vec<Option<bool>>,
 }
 
 /// An FMU state the harness holds.
@@ -1156,6 +1160,7 @@ impl<'a> Fuzzer<'a> {
             sh: Shadow::initial(self.m),
             fatal: false,
             hook,
+            clamp_warned: vec![Some(false); self.m.vars.len()],
         });
     }
 
@@ -1367,6 +1372,7 @@ impl<'a> Fuzzer<'a> {
             Func::Terminate => sh.state = St::Terminated,
             _ => {
                 *sh = Shadow::initial(self.m);
+                self.slots[k].clamp_warned = vec![Some(false); self.m.vars.len()];
             }
         }
     }
@@ -1912,6 +1918,7 @@ impl<'a> Fuzzer<'a> {
         let mut refuse = None;
         let mut maybe = false;
         let mut must_warn = false;
+        let (mut clamping, mut may_warn, mut clamped) = (false, false, Vec::new());
         let mut applied = Vec::new();
         let m: &Model = self.m;
         for (&vr, &v) in vrs.iter().zip(vals) {
@@ -1927,7 +1934,14 @@ impl<'a> Fuzzer<'a> {
                     applied.push((i, v));
                 }
                 SetClass::ClampOrRefuse(c) => {
-                    must_warn = true;
+                    // the first clamp of a stimulation in a run warns, later ones count
+                    match self.slots[k].clamp_warned[i] {
+                        Some(false) => must_warn = true,
+                        None => may_warn = true,
+                        Some(true) => {}
+                    }
+                    clamping = true;
+                    clamped.push(i);
                     applied.push((i, c));
                 }
                 SetClass::Refuse => {
@@ -1943,7 +1957,7 @@ impl<'a> Fuzzer<'a> {
             let want = if must_warn { WARNING } else { OK };
             self.check(
                 pre,
-                status == want || (maybe && !must_warn && status == WARNING),
+                status == want || ((maybe || may_warn) && !must_warn && status == WARNING),
                 Basis::Checklist,
                 || {
                     format!(
@@ -1952,8 +1966,17 @@ impl<'a> Fuzzer<'a> {
                     )
                 },
             );
-        } else if !maybe && !must_warn && !pre.crafted {
+        } else if !maybe && !clamping && !pre.crafted {
             self.violate(pre, Basis::Standard, "valid values refused".into());
+        }
+        for i in clamped {
+            let w = &mut self.slots[k].clamp_warned[i];
+            // a refused call takes the values before the refused one: maybe warned
+            *w = if succeeded {
+                Some(true)
+            } else {
+                w.filter(|&b| b)
+            };
         }
         let sh = &mut self.slots[k].sh;
         if succeeded {

@@ -14,6 +14,15 @@ fn num(v: Option<f64>) -> String {
     v.map_or_else(String::new, |x| format!("{x}"))
 }
 
+/// A unit for the table, with its display unit ("rad (deg)").
+fn unit(u: Option<&str>) -> String {
+    let display = variables::DISPLAY_UNITS.iter().find(|d| u == Some(d.0));
+    match (u, display) {
+        (Some(u), Some(d)) => format!("{u} ({})", d.1),
+        (u, _) => u.unwrap_or("").to_owned(),
+    }
+}
+
 /// The page.
 pub fn index_html() -> String {
     let mut rows = String::new();
@@ -37,7 +46,7 @@ pub fn index_html() -> String {
             v.vr,
             esc(&v.name().to_string()),
             v.causality(),
-            v.unit().unwrap_or(""),
+            unit(v.unit()),
             num(v.min()),
             num(v.max()),
             start,
@@ -84,7 +93,8 @@ Rosenbrock 2(3) method where it detects stiffness; inputs are held constant over
 
 <h2>Conventions</h2>
 <ul>
-<li>SI units throughout. Angles are <b>flexion positive</b>: shoulder anteversion and elbow
+<li>SI units throughout (dimensionless quantities in the unit 1); angles and angular
+velocities are displayed in degrees (display units deg, deg/s). Angles are <b>flexion positive</b>: shoulder anteversion and elbow
 flexion positive, 0 = arm hanging straight down. Torques are flexion positive.</li>
 <li>Forces and points are in the thorax frame's movement plane: x anterior, z superior.
 Constraint forces act on the distal segment (shoulder: on the upper arm from the thorax;
@@ -95,9 +105,18 @@ plane), elbow at 60&deg;, the stimulation of the reference flexion's hold phase.
 
 <h2>Inputs</h2>
 <ul>
-<li><code>&lt;muscle&gt;.u</code>: neural stimulation; values outside [0, 1] are clamped (paper eq. 1) with a
-warning; NaN is refused. The initial fibre lengths are the static equilibrium for the
-stimulations set before <code>fmi2ExitInitializationMode</code>, with &gamma; = u.</li>
+<li><code>&lt;muscle&gt;.u</code>: neural stimulation. A value outside [0, 1] is clamped (paper eq. 1);
+NaN is refused. The first clamp of each stimulation in a run (since instantiation or
+<code>fmi2Reset</code>) logs a warning and returns fmi2Warning; later clamps of it are only
+counted, and <code>fmi2Terminate</code> logs the count of every clamped stimulation in one
+warning (and returns fmi2Warning). The counts are not part of an FMU state.
+<br><b>Before and after initialization.</b> The stimulations set before
+<code>fmi2ExitInitializationMode</code> (or their start values) set the initial state:
+&gamma; = u, and each fibre length at the static equilibrium of its muscle&ndash;tendon unit
+for that u at the initial posture. Stimulations set after
+<code>fmi2ExitInitializationMode</code> do not change the initial state: from there on they
+drive the activation dynamics (&gamma;&#775; = m (u &minus; &gamma;)) and reach the forces only
+through &gamma;.</li>
 <li><code>&lt;joint&gt;.external_torque</code>: a pure couple on the joint (perturbation torque, exoskeleton
 interaction torque).</li>
 <li><code>&lt;joint&gt;.extra_damping</code>: adds &minus;b&middot;&theta;&#775; on the joint (the paper's damping perturbations;
@@ -105,8 +124,15 @@ negative values allowed).</li>
 <li><code>&lt;joint&gt;.extra_inertia</code>: rotational inertia added to the distal segment (the paper's
 inertia perturbations); a value making the total inertia non-positive is refused with fmi2Error.</li>
 </ul>
-<p>Accelerations and constraint forces depend directly on the joint inputs (declared in
-ModelStructure); all other outputs depend on the state only.</p>
+<h2>Dependencies (ModelStructure)</h2>
+<p>In a communication step the accelerations and the joint constraint forces depend
+directly on the six joint inputs, and each <code>u_seen</code> on its stimulation; all other
+outputs depend on the state only (<code>Outputs</code>). At initialization
+(<code>InitialUnknowns</code>) the outputs also depend on the stimulations and on parameters,
+which set the initial state: a muscle's outputs on its stimulation, its own parameters and
+the joints and segments its path spans; the joint outputs on the muscles crossing the
+joint; the accelerations and constraint forces on all of them, the joint inputs and the
+skeleton. The declared sets are the union over all parameter settings.</p>
 
 <h2>Errors</h2>
 <p>Refused values, calls in the wrong state and integrator failures return fmi2Error with

@@ -136,6 +136,22 @@ fn model_structure_lists_every_output_with_its_index() {
             );
         }
     }
+    // at initialization on knowns only: inputs and parameters with initial="exact" (FMI
+    // 2.0 §2.2.8), every list declared (absent would mean: on every known)
+    for u in &md.model_structure.initial_unknowns.unknowns {
+        let deps = u.dependencies.as_deref().expect("declared dependencies");
+        for d in deps.split_whitespace() {
+            let k: usize = d.parse().expect("index");
+            let v = &vars[k - 1];
+            assert!(
+                v.causality == "input"
+                    || (v.causality == "parameter" && v.initial.as_deref() == Some("exact")),
+                "{} depends on {}, not a known of initialization",
+                vars[u.index - 1].name,
+                v.name
+            );
+        }
+    }
     let acc = vars
         .iter()
         .position(|v| v.name == "elbow.acceleration")
@@ -168,4 +184,39 @@ fn model_structure_lists_every_output_with_its_index() {
         };
         assert_eq!(c, x.causality, "{}", v.name());
     }
+}
+
+/// Whether `name` is an `identifier` of FMI 2.0's structured naming convention (§2.2.9)
+/// without array indices or quoted names: B-names (a letter or `_`, then letters, digits,
+/// `_`) joined by `.`.
+fn is_structured(name: &str) -> bool {
+    name.split('.').all(|b| {
+        let mut c = b.chars();
+        c.next()
+            .is_some_and(|f| f.is_ascii_alphabetic() || f == '_')
+            && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
+    })
+}
+
+#[test]
+fn every_name_follows_the_structured_naming_convention() {
+    let md = parse(&model_description_xml()).expect("parse");
+    assert_eq!(md.variable_naming_convention, "structured");
+    let names: std::collections::HashSet<String> = table().map(|v| v.name().to_string()).collect();
+    for n in &names {
+        assert!(is_structured(n), "{n} is not a structured name");
+        // no scalar is also a record: `a.b` and `a.b.c` cannot both be variables
+        let mut prefix = n.as_str();
+        while let Some((head, _)) = prefix.rsplit_once('.') {
+            assert!(
+                !names.contains(head),
+                "{head} is a variable and a prefix of {n}"
+            );
+            prefix = head;
+        }
+    }
+    for bad in ["1a", "a..b", "a.b-c", "a[1]", "", "der(x)"] {
+        assert!(!is_structured(bad), "{bad}");
+    }
+    assert!(is_structured("Elbow_flexor.ellipse1.contact_force_x"));
 }

@@ -8,7 +8,7 @@
 
 use crate::variables::{self, Causality, Config, InputSlot, SettingMut, Type, Variable};
 use crate::vr::ARM26_VR_TOLERANCE;
-use arm26_model::model::{state, Arm26, Evaluation, Inputs, JOINT_NAMES, N_JOINTS};
+use arm26_model::model::{state, Arm26, Evaluation, Inputs, JOINT_NAMES, N_JOINTS, N_MUSCLES};
 use arm26_model::simulation::{InitialConditions, SavedState, Simulation};
 use arm26_model::solver::Control;
 use fmi2_export::{Category, FmiError, FmiResult, Logger, State, FMI2_OK, FMI2_WARNING};
@@ -158,6 +158,54 @@ impl Core {
     }
 }
 
+/// How often each stimulation was clamped to [0, 1] in this run (since instantiation or
+/// fmi2Reset). The first clamp of a stimulation is a warning in the log, the later ones
+/// only count, and fmi2Terminate logs the counts: at a 1 ms step an out-of-range
+/// stimulation would otherwise log a thousand lines per simulated second.
+///
+/// Log bookkeeping, not model state: an FMU state does not save it, so fmi2SetFMUstate
+/// (going back to retry a step, say) neither repeats a warning nor forgets a clamp.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Clamps {
+    /// Clamps per muscle ([`MUSCLE_NAMES`](arm26_model::model::MUSCLE_NAMES) order).
+    counts: [u64; N_MUSCLES],
+}
+
+impl Clamps {
+    /// Counts a clamp of the stimulation `var` from `value` to `to`; the text of the
+    /// warning to log if it is the first of that stimulation in this run.
+    pub fn record(&mut self, var: &Variable, value: f64, to: f64) -> Option<String> {
+        let n = self.counts.get_mut(var.member())?;
+        *n += 1;
+        (*n == 1).then(|| {
+            format!(
+                "{} = {value} is outside [0, 1]: clamped to {to} (paper eq. 1); further clamps of {} in this run are counted, not logged, until fmi2Terminate",
+                var.name(),
+                var.name()
+            )
+        })
+    }
+
+    /// The warning for fmi2Terminate: every clamped stimulation with its count (`None`
+    /// if none was clamped).
+    pub fn summary(&self) -> Option<String> {
+        let clamped: Vec<String> = variables::table()
+            .filter(|v| matches!(v.input(), Some((InputSlot::Stimulation, _))))
+            .filter_map(|v| {
+                let n = self.counts[v.member()];
+                (n > 0)
+                    .then(|| format!("{} {n} {}", v.name(), if n == 1 { "time" } else { "times" }))
+            })
+            .collect();
+        (!clamped.is_empty()).then(|| {
+            format!(
+                "stimulations clamped to [0, 1] in this run (paper eq. 1): {}",
+                clamped.join(", ")
+            )
+        })
+    }
+}
+
 /// An instance: what the export crate's instance box holds besides the FMI state and the
 /// logger.
 pub struct Instance {
@@ -165,6 +213,8 @@ pub struct Instance {
     pub core: Core,
     /// The evaluation of the current state and inputs, until either changes.
     cache: Option<Evaluation>,
+    /// The clamped stimulations of this run (not saved by FMU states).
+    pub clamps: Clamps,
     /// Test hook: panic inside fmi2DoStep (set from the environment at instantiation).
     pub panic_in_do_step: bool,
 }
@@ -175,14 +225,37 @@ impl Instance {
         Self {
             core: Core::new(),
             cache: None,
+            clamps: Clamps::default(),
             panic_in_do_step,
         }
     }
 
-    /// Replaces the saved part (fmi2SetFMUstate, fmi2Reset).
+    /// Replaces the saved part (fmi2SetFMUstate; the clamp counts stay).
     pub fn set_core(&mut self, core: Core) {
         self.core = core;
         self.cache = None;
+    }
+
+    /// fmi2Reset: as just instantiated, the clamp counts cleared.
+    pub fn reset(&mut self) {
+        self.set_core(Core::new());
+        self.clamps = Clamps::default();
+    }
+
+    /// fmi2Terminate: the clamp counts of the run, as a warning (fmi2Warning: the
+    /// message goes with that status, FMI 2.0 §2.1.3), if any stimulation was clamped.
+    pub fn terminate(&mut self, logger: &Logger) -> FmiResult {
+        match self.clamps.summary() {
+            Some(text) => {
+                logger.log(
+                    FMI2_WARNING,
+                    Category::Warning,
+                    &format!("fmi2Terminate: {text}"),
+                );
+                Ok(FMI2_WARNING)
+            }
+            None => Ok(FMI2_OK),
+        }
     }
 
     /// fmi2SetupExperiment.
@@ -258,7 +331,17 @@ impl Instance {
             {
                 self.core.set_parameter(&var, value)
             }
-            Causality::Input => self.core.set_input(state, &var, value, logger),
+            Causality::Input => match self.core.set_input(state, &var, value)? {
+                // the first clamp of a stimulation in this run warns, later ones count
+                Some(to) => match self.clamps.record(&var, value, to) {
+                    Some(text) => {
+                        logger.log(FMI2_WARNING, Category::Warning, &text);
+                        Ok(FMI2_WARNING)
+                    }
+                    None => Ok(FMI2_OK),
+                },
+                None => Ok(FMI2_OK),
+            },
             Causality::Parameter => Err(FmiError::error(format!(
                 "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
                 var.name()
@@ -333,33 +416,21 @@ impl Core {
         Ok(FMI2_OK)
     }
 
-    /// Takes an input value (the caller drops the cached evaluation); a clamped
-    /// stimulation is a warning in `logger`.
+    /// Takes an input value (the caller drops the cached evaluation). Returns the value a
+    /// stimulation was clamped to, if it was.
     fn set_input(
         &mut self,
         state: State,
         var: &Variable,
         value: f64,
-        logger: &Logger,
-    ) -> FmiResult {
+    ) -> Result<Option<f64>, FmiError> {
         let Some((slot, i)) = var.input() else {
             return Err(FmiError::error(format!("{} is not an input", var.name())));
         };
         let mut inputs = self.inputs;
-        let mut status = FMI2_OK;
         // an input writes `inputs` only: the configuration is passed as it is
-        if Self::write_setting(var, value, &mut self.config, &mut inputs, true)? {
-            logger.log(
-                FMI2_WARNING,
-                Category::Warning,
-                &format!(
-                    "{} = {value} is outside [0, 1]: clamped to {} (paper eq. 1)",
-                    var.name(),
-                    slot.values(&inputs)[i]
-                ),
-            );
-            status = FMI2_WARNING;
-        }
+        let clamped = Self::write_setting(var, value, &mut self.config, &mut inputs, true)?
+            .then(|| slot.values(&inputs)[i]);
         if let Some(sim) = self.sim.as_mut().filter(|_| state == State::StepComplete) {
             sim.set_inputs(&inputs)
                 .map_err(|e| FmiError::error(format!("{} = {value} refused: {e}", var.name())))?;
@@ -375,7 +446,7 @@ impl Core {
             self.sim = None;
         }
         self.inputs = inputs;
-        Ok(status)
+        Ok(clamped)
     }
 }
 
@@ -463,5 +534,67 @@ impl Instance {
             Err(e) => e.to_string(),
         };
         Err(FmiError::step_failed(format!("step from t = {now} s by {h} s failed: {cause}; the state at t = {now} s is kept (fmi2GetFMUstate)")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vr::*;
+
+    fn stimulation(muscle: u32) -> Variable {
+        variables::lookup(ARM26_VR_STIMULATION + muscle, Type::Real).expect("a stimulation")
+    }
+
+    #[test]
+    fn a_stimulation_warns_at_its_first_clamp_only_and_the_summary_counts_all() {
+        let mut c = Clamps::default();
+        assert_eq!(c.summary(), None);
+        let flexor = stimulation(ARM26_MUSCLE_ELBOW_FLEXOR);
+        let first = c.record(&flexor, 1.7, 1.0).expect("the first clamp warns");
+        assert!(
+            first.contains("Elbow_flexor.u = 1.7 is outside [0, 1]: clamped to 1"),
+            "{first}"
+        );
+        for _ in 0..999 {
+            assert_eq!(
+                c.record(&flexor, -3.0, 0.0),
+                None,
+                "later clamps only count"
+            );
+        }
+        let extensor = stimulation(ARM26_MUSCLE_ELBOW_EXTENSOR);
+        assert!(c.record(&extensor, 2.0, 1.0).is_some(), "per variable");
+        assert_eq!(
+            c.summary().as_deref(),
+            Some("stimulations clamped to [0, 1] in this run (paper eq. 1): Elbow_flexor.u 1000 times, Elbow_extensor.u 1 time")
+        );
+    }
+
+    #[test]
+    fn clamp_counts_survive_fmu_states_and_reset_clears_them() {
+        let logger = Logger::new(None, std::ptr::null_mut(), "clamps", false);
+        let mut i = Instance::new(false);
+        let u = ARM26_VR_STIMULATION + ARM26_MUSCLE_BIART_FLEXOR;
+        let set = |i: &mut Instance, v: f64| {
+            i.set(State::StepComplete, &logger, u, Type::Real, v)
+                .expect("a stimulation is taken")
+        };
+        i.exit_initialization().expect("initial state");
+        assert_eq!(set(&mut i, 0.5), FMI2_OK);
+        let saved = i.core.clone();
+        assert_eq!(set(&mut i, 1.5), FMI2_WARNING, "the first clamp");
+        assert_eq!(set(&mut i, 1.5), FMI2_OK, "counted, not logged");
+        // going back to a state saved before the clamps neither repeats the warning nor
+        // forgets the clamps
+        i.set_core(saved);
+        assert_eq!(set(&mut i, -1.0), FMI2_OK);
+        assert_eq!(i.clamps.counts[ARM26_MUSCLE_BIART_FLEXOR as usize], 3);
+        assert_eq!(i.terminate(&logger), Ok(FMI2_WARNING));
+        i.reset();
+        assert_eq!(i.clamps, Clamps::default());
+        assert_eq!(i.terminate(&logger), Ok(FMI2_OK), "nothing to report");
+        i.exit_initialization().expect("initial state");
+        assert_eq!(set(&mut i, 1.5), FMI2_WARNING, "a new run warns again");
     }
 }

@@ -8,6 +8,7 @@
 //! - [`variables`]: the one variable table, static data (value references in [`vr`]),
 //!   from which get/set, [`model_description`], [`documentation`] and the header
 //!   constants come;
+//! - [`dependencies`]: what the outputs depend on (`<ModelStructure>`);
 //! - [`instance`]: one instance (configuration, inputs, simulation);
 //! - [`snapshot`]: the payload of a serialized FMU state.
 //!
@@ -15,6 +16,7 @@
 //! `include/arm26.h` are committed at the repository root (`fmu/`, `include/`), and this
 //! crate's tests fail when they drift from the table.
 
+pub mod dependencies;
 pub mod documentation;
 pub mod instance;
 pub mod model_description;
@@ -47,7 +49,7 @@ impl Slave for Instance {
     }
 
     fn reset(&mut self) {
-        self.set_core(Core::new());
+        Instance::reset(self);
     }
 
     fn setup_experiment(
@@ -62,6 +64,10 @@ impl Slave for Instance {
 
     fn exit_initialization_mode(&mut self, _cx: &Context) -> FmiResult {
         self.exit_initialization()
+    }
+
+    fn terminate(&mut self, cx: &Context) -> FmiResult {
+        Instance::terminate(self, cx.logger)
     }
 
     fn get_real(&mut self, _cx: &Context, vr: u32) -> Result<f64, FmiError> {

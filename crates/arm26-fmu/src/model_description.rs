@@ -2,8 +2,14 @@
 //! GUID: an FNV-1a fingerprint of the description itself, so it changes whenever the
 //! interface does and the binary always knows the GUID of its own XML.
 
-use crate::variables::{self, Causality, Type, Variable, UNITS};
+use crate::variables::{self, Causality, Type, Variable, DISPLAY_UNITS, UNITS};
 use fmi2_export::description::*;
+
+/// `generationDateAndTime`: the date of this interface version, a fixed constant. Not the
+/// build time: the GUID is a fingerprint of the XML text, and the committed
+/// `fmu/modelDescription.xml` is checked against the generated one, so a date that changed
+/// per build would change the GUID and fail the drift test at every build.
+pub const GENERATION_DATE_AND_TIME: &str = "2026-12-22T00:00:00Z";
 
 /// Descriptions of the log categories (`fmi2_export::logger::CATEGORIES`, in that order).
 const CATEGORY_DESCRIPTIONS: [&str; 4] = [
@@ -24,6 +30,10 @@ fn scalar(v: Variable) -> ScalarVariable {
         Type::Real => (
             Some(RealType {
                 unit: v.unit().map(str::to_owned),
+                display_unit: DISPLAY_UNITS
+                    .iter()
+                    .find(|d| v.unit() == Some(d.0))
+                    .map(|d| d.1.to_owned()),
                 min: v.min(),
                 max: v.max(),
                 start: v.start(),
@@ -66,27 +76,36 @@ pub fn description_with_guid(guid: &str) -> ModelDescription {
             }),
         })
         .collect();
-    let initial_unknowns = outputs
-        .iter()
-        .map(|u| Unknown {
-            index: u.index,
-            dependencies: None,
-        })
-        .collect();
+    // the same outputs (all are calculated), with what their initial values depend on
+    let initial_unknowns = Unknowns::of(
+        variables::table()
+            .filter(|v| v.causality() == Causality::Output)
+            .map(|v| {
+                let deps = crate::dependencies::initial(&v);
+                (
+                    v.position() + 1,
+                    deps.iter().map(|k| k.position() + 1).collect(),
+                )
+            }),
+    );
     ModelDescription {
         fmi_version: "2.0".into(),
         model_name: "Arm26".into(),
         guid: guid.into(),
         description: "Neuro-musculoskeletal arm of Stollenmaier, Ilg & Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)".into(),
         generation_tool: format!("arm26 {}", env!("CARGO_PKG_VERSION")),
-        variable_naming_convention: "flat".into(),
+        generation_date_and_time: Some(GENERATION_DATE_AND_TIME.into()),
+        // every name follows FMI 2.0's structured grammar (checked by `generated.rs`)
+        variable_naming_convention: "structured".into(),
         number_of_event_indicators: 0,
         co_simulation: CoSimulation::of(crate::MODEL_IDENTIFIER),
-        unit_definitions: UnitDefinitions::of(&UNITS),
+        unit_definitions: DISPLAY_UNITS.iter().fold(UnitDefinitions::of(&UNITS), |u, d| {
+            u.with_display_unit(d.0, d.1, d.2)
+        }),
         log_categories: LogCategories::of(CATEGORY_DESCRIPTIONS),
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: arm26_model::solver::Control::default().rtol, step_size: 0.001 },
         model_variables: ModelVariables { variables: variables::table().map(scalar).collect() },
-        model_structure: ModelStructure { outputs: Unknowns { unknowns: outputs }, initial_unknowns: Unknowns { unknowns: initial_unknowns } },
+        model_structure: ModelStructure { outputs: Unknowns { unknowns: outputs }, initial_unknowns },
     }
 }
 

@@ -340,8 +340,9 @@ impl Group {
 }
 
 /// The units used by the table, with their SI base-unit exponents
-/// (kg, m, s, mol, rad) and factor.
-pub const UNITS: [(&str, [i32; 5], f64); 15] = [
+/// (kg, m, s, mol, rad) and factor; "1" is a dimensionless quantity (no exponents).
+pub const UNITS: [(&str, [i32; 5], f64); 16] = [
+    ("1", [0, 0, 0, 0, 0], 1.0),
     ("s", [0, 0, 1, 0, 0], 1.0),
     ("1/s", [0, 0, -1, 0, 0], 1.0),
     ("rad", [0, 0, 0, 0, 1], 1.0),
@@ -357,6 +358,14 @@ pub const UNITS: [(&str, [i32; 5], f64); 15] = [
     ("kg.m2", [1, 2, 0, 0, 0], 1.0),
     ("mol/l", [0, -3, 0, 1, 0], 1000.0),
     ("l/mol", [0, 3, 0, -1, 0], 0.001),
+];
+
+/// The display units (unit, display unit, factor: value in the display unit = factor ·
+/// value in the unit): angles and angular velocities in degrees. Every variable in one of
+/// these units is displayed in its display unit.
+pub const DISPLAY_UNITS: [(&str, &str, f64); 2] = [
+    ("rad", "deg", 180.0 / std::f64::consts::PI),
+    ("rad/s", "deg/s", 180.0 / std::f64::consts::PI),
 ];
 
 /// 2π [rad]: the range of the angle parameters is ±one turn.
@@ -384,11 +393,11 @@ use Feedthrough::{JointInputs, OwnStimulation};
 /// The muscle outputs of a muscle's block, at the `ARM26_MUSCLE_*` offsets.
 #[rustfmt::skip]
 const MUSCLE_OUTPUTS: &[Row] = &[
-    Row::new(ARM26_MUSCLE_U_SEEN, "u_seen", A::Muscle(|m| m.stimulation)).feeds(OwnStimulation)
-        .about("stimulation after clamping to [0, 1] (paper eq. 1)"),
-    Row::new(ARM26_MUSCLE_GAMMA, "gamma", A::Muscle(|m| m.gamma))
+    Row::new(ARM26_MUSCLE_U_SEEN, "u_seen", A::Muscle(|m| m.stimulation)).unit("1")
+        .feeds(OwnStimulation).about("stimulation after clamping to [0, 1] (paper eq. 1)"),
+    Row::new(ARM26_MUSCLE_GAMMA, "gamma", A::Muscle(|m| m.gamma)).unit("1")
         .about("Hatze gamma (relative free Ca2+ concentration)"),
-    Row::new(ARM26_MUSCLE_ACTIVATION, "activation", A::Muscle(|m| m.activation))
+    Row::new(ARM26_MUSCLE_ACTIVATION, "activation", A::Muscle(|m| m.activation)).unit("1")
         .about("activity q that drives the CE"),
     Row::new(ARM26_MUSCLE_L_CE, "l_CE", A::Muscle(|m| m.l_ce)).unit("m")
         .about("contractile element length"),
@@ -408,7 +417,7 @@ const MUSCLE_OUTPUTS: &[Row] = &[
         .about("serial elastic element force"),
     Row::new(ARM26_MUSCLE_F_SDE, "F_SDE", A::Muscle(|m| m.forces.f_sde)).unit("N")
         .about("serial damping element force"),
-    Row::new(ARM26_MUSCLE_F_ISOM, "F_isom", A::Muscle(|m| m.forces.f_isom))
+    Row::new(ARM26_MUSCLE_F_ISOM, "F_isom", A::Muscle(|m| m.forces.f_isom)).unit("1")
         .about("isometric force-length factor"),
     Row::new(ARM26_MUSCLE_MOMENT_ARM_SHOULDER, "moment_arm_shoulder",
              A::Muscle(|m| m.moment_arm[0]))
@@ -444,39 +453,39 @@ const MUSCLE_PARAMS: &[Row] = &[
         .about("maximum isometric CE force"),
     Row::new(1, "l_CE_opt", A::Mtu(field!(l_ce_opt))).unit("m").range((1e-3, 1.0))
         .about("optimal CE length"),
-    Row::new(2, "delta_W_des", A::Mtu(field!(delta_w_des))).range((1e-2, 10.0))
+    Row::new(2, "delta_W_des", A::Mtu(field!(delta_w_des))).unit("1").range((1e-2, 10.0))
         .about("width of the descending force-length limb"),
-    Row::new(3, "delta_W_asc", A::Mtu(field!(delta_w_asc))).range((1e-2, 10.0))
+    Row::new(3, "delta_W_asc", A::Mtu(field!(delta_w_asc))).unit("1").range((1e-2, 10.0))
         .about("width of the ascending force-length limb"),
-    Row::new(4, "nu_CE_des", A::Mtu(field!(nu_ce_des))).range((0.1, 10.0))
+    Row::new(4, "nu_CE_des", A::Mtu(field!(nu_ce_des))).unit("1").range((0.1, 10.0))
         .about("exponent of the descending limb"),
-    Row::new(5, "nu_CE_asc", A::Mtu(field!(nu_ce_asc))).range((0.1, 10.0))
+    Row::new(5, "nu_CE_asc", A::Mtu(field!(nu_ce_asc))).unit("1").range((0.1, 10.0))
         .about("exponent of the ascending limb"),
-    Row::new(6, "A_rel0", A::Mtu(field!(a_rel0))).range((1e-3, 10.0))
+    Row::new(6, "A_rel0", A::Mtu(field!(a_rel0))).unit("1").range((1e-3, 10.0))
         .about("Hill constant A_rel,0"),
     Row::new(7, "B_rel0", A::Mtu(field!(b_rel0))).unit("1/s").range((1e-3, 100.0))
         .about("Hill constant B_rel,0"),
-    Row::new(8, "S_e", A::Mtu(field!(s_e))).range((0.1, 100.0))
+    Row::new(8, "S_e", A::Mtu(field!(s_e))).unit("1").range((0.1, 100.0))
         .about("eccentric/concentric slope ratio at v = 0"),
-    Row::new(9, "F_e", A::Mtu(field!(f_e))).range((1.0, 10.0))
+    Row::new(9, "F_e", A::Mtu(field!(f_e))).unit("1").range((1.0, 10.0))
         .about("eccentric force asymptote factor"),
-    Row::new(10, "L_PEE0", A::Mtu(field!(l_pee0_rel))).range((0.1, 10.0))
+    Row::new(10, "L_PEE0", A::Mtu(field!(l_pee0_rel))).unit("1").range((0.1, 10.0))
         .about("PEE rest length relative to l_CE_opt"),
-    Row::new(11, "nu_PEE", A::Mtu(field!(nu_pee))).range((0.1, 10.0))
+    Row::new(11, "nu_PEE", A::Mtu(field!(nu_pee))).unit("1").range((0.1, 10.0))
         .about("PEE exponent"),
-    Row::new(12, "F_PEE_rel", A::Mtu(field!(f_pee))).range((0.0, 100.0))
+    Row::new(12, "F_PEE_rel", A::Mtu(field!(f_pee))).unit("1").range((0.0, 100.0))
         .about("PEE force at (1 + delta_W_des) l_CE_opt, relative to F_max"),
     Row::new(13, "l_SEE0", A::Mtu(field!(l_see0))).unit("m").range((1e-3, 1.0))
         .about("SEE rest length"),
-    Row::new(14, "delta_U_SEE_nll", A::Mtu(field!(delta_u_see_nll))).range((1e-4, 1.0))
+    Row::new(14, "delta_U_SEE_nll", A::Mtu(field!(delta_u_see_nll))).unit("1").range((1e-4, 1.0))
         .about("relative SEE stretch at the end of the toe region"),
-    Row::new(15, "delta_U_SEE_l", A::Mtu(field!(delta_u_see_l))).range((1e-4, 1.0))
+    Row::new(15, "delta_U_SEE_l", A::Mtu(field!(delta_u_see_l))).unit("1").range((1e-4, 1.0))
         .about("relative SEE stretch of the linear region"),
     Row::new(16, "delta_F_SEE0", A::Mtu(field!(delta_f_see0))).unit("N").range((1e-2, 1e5))
         .about("SEE force at the end of the toe region"),
-    Row::new(17, "D_SE", A::Mtu(field!(d_se))).range((0.0, 10.0))
+    Row::new(17, "D_SE", A::Mtu(field!(d_se))).unit("1").range((0.0, 10.0))
         .about("SDE damping scale"),
-    Row::new(18, "R_SE", A::Mtu(field!(r_se))).range((0.0, 1.0))
+    Row::new(18, "R_SE", A::Mtu(field!(r_se))).unit("1").range((0.0, 1.0))
         .about("SDE offset"),
     Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS, "hatze_m", A::Activation(field!(m)))
         .unit("1/s").range((0.1, 100.0)).about("Hatze rate constant m"),
@@ -485,22 +494,29 @@ const MUSCLE_PARAMS: &[Row] = &[
     Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 2, "hatze_eta", A::Activation(field!(eta)))
         .unit("l/mol").range((1e2, 1e7)).about("Hatze constant eta"),
     Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 3, "hatze_k", A::Activation(field!(k)))
-        .range((1.0, 10.0)).about("Hatze length constant k"),
+        .unit("1").range((1.0, 10.0)).about("Hatze length constant k"),
     Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 4, "q0", A::Activation(field!(q0)))
-        .range((1e-4, 0.5)).about("minimum activity q0"),
+        .unit("1").range((1e-4, 0.5)).about("minimum activity q0"),
     Row::new(ARM26_MUSCLE_ACTIVATION_PARAMS + 5, "hatze_nu", A::Activation(field!(nu)))
-        .range((0.1, 10.0)).about("Hatze exponent nu"),
+        .unit("1").range((0.1, 10.0)).about("Hatze exponent nu"),
 ];
 
 /// The table, in the order of `ModelVariables`.
 #[rustfmt::skip]
 const TABLE: [Group; 9] = [
+    // FMI 2.0 §2.2.7: the independent variable is a Real without `start` (and without
+    // `initial`), variability continuous; name "time" and unit "s" are the recommended
+    // ones. The FMI Library that libcosim loads FMUs with (versions before its 2024 fix)
+    // logs "Start attribute is required for this causality, variability and initial
+    // combination" for every such variable, the Modelica Reference-FMUs' `time` too: a
+    // false positive, not worked around here (a start value would break the standard).
     Group::new(Independent, Type::Real, Members::One, &[
         Row::new(ARM26_VR_TIME, "time", A::Time).unit("s").about("simulation time"),
     ]),
     Group::new(Input, Type::Real, Members::Muscles, &[
-        Row::new(ARM26_VR_STIMULATION, "u", A::Input(InputSlot::Stimulation)).range((0.0, 1.0))
-            .about("neural stimulation u; values outside [0, 1] are clamped with a warning (paper eq. 1)"),
+        Row::new(ARM26_VR_STIMULATION, "u", A::Input(InputSlot::Stimulation)).unit("1")
+            .range((0.0, 1.0))
+            .about("neural stimulation u; a value outside [0, 1] is clamped (paper eq. 1), with a warning at the first clamp of the variable in a run. Values set before fmi2ExitInitializationMode also set the initial state: gamma = u and the fibre length of the static equilibrium for u; values set later only drive the activation from there on"),
     ]),
     Group::new(Input, Type::Real, Members::Joints, &[
         Row::new(ARM26_VR_EXTERNAL_TORQUE, "external_torque", A::Input(InputSlot::ExternalTorque))
@@ -552,7 +568,8 @@ const TABLE: [Group; 9] = [
                  A::Config(field!(params.options.shoulder_angle)))
             .unit("rad").range((-TAU, TAU))
             .about("shoulder anteversion angle when locked (paper: 30 deg)"),
-        Row::new(ARM26_VR_TOLERANCE, "tolerance", A::Config(field!(tolerance))).range((1e-12, 1e-2))
+        Row::new(ARM26_VR_TOLERANCE, "tolerance", A::Config(field!(tolerance))).unit("1")
+            .range((1e-12, 1e-2))
             .about("relative tolerance of the integrator (absolute: 1e-3 of it); reads back the tolerance in use: fmi2SetupExperiment's, clamped into this range with a warning, unless set later"),
         Row::new(ARM26_VR_GRAVITY_ACCELERATION, "gravity_acceleration",
                  A::Config(field!(params.skeleton.gravity)))
@@ -845,6 +862,17 @@ impl Variable {
         usize::from(self.member)
     }
 
+    /// The row's field: the name after `<member>.` (`<member>.ellipse<k>.` for a contact
+    /// force), or the whole name of a variable that is not repeated.
+    pub fn field(&self) -> &'static str {
+        self.row.field
+    }
+
+    /// The via-ellipse of a contact force, 1-based (0: not a contact force).
+    pub fn ellipse(&self) -> usize {
+        usize::from(self.ellipse)
+    }
+
     /// The unique name (formatted when displayed).
     pub fn name(&self) -> Name {
         Name(*self)
@@ -911,7 +939,10 @@ impl Variable {
             self.name(),
             bound(min, "-inf"),
             bound(max, "inf"),
-            self.unit().map(|u| format!(" {u}")).unwrap_or_default()
+            self.unit()
+                .filter(|u| *u != "1")
+                .map(|u| format!(" {u}"))
+                .unwrap_or_default()
         ))
     }
 

@@ -24,6 +24,15 @@ pub struct ModelDescription {
     /// Generator.
     #[serde(rename = "@generationTool", default)]
     pub generation_tool: String,
+    /// When the description was generated (ISO 8601, `2009-12-08T14:33:22Z`); `None`
+    /// leaves it out. An FMU whose GUID is a fingerprint of its description should give
+    /// a fixed value, not the build time, or every build changes the GUID.
+    #[serde(
+        rename = "@generationDateAndTime",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub generation_date_and_time: Option<String>,
     /// "flat".
     #[serde(rename = "@variableNamingConvention", default)]
     pub variable_naming_convention: String,
@@ -93,6 +102,23 @@ pub struct Unit {
     /// SI exponents.
     #[serde(rename = "BaseUnit")]
     pub base_unit: BaseUnit,
+    /// Units it may be displayed in (none: left out).
+    #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty", default)]
+    pub display_units: Vec<DisplayUnit>,
+}
+
+/// `<DisplayUnit>`: a unit for display, value in it = factor · value in the unit + offset.
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct DisplayUnit {
+    /// Name (what a variable's `displayUnit` refers to).
+    #[serde(rename = "@name")]
+    pub name: String,
+    /// Factor (absent: 1).
+    #[serde(rename = "@factor", skip_serializing_if = "Option::is_none", default)]
+    pub factor: Option<f64>,
+    /// Offset (absent: 0).
+    #[serde(rename = "@offset", skip_serializing_if = "Option::is_none", default)]
+    pub offset: Option<f64>,
 }
 
 /// `<BaseUnit>`.
@@ -197,6 +223,13 @@ pub struct RealType {
     /// Unit.
     #[serde(rename = "@unit", skip_serializing_if = "Option::is_none", default)]
     pub unit: Option<String>,
+    /// Default display unit, one of the unit's `<DisplayUnit>`s.
+    #[serde(
+        rename = "@displayUnit",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub display_unit: Option<String>,
     /// Minimum.
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none", default)]
     pub min: Option<f64>,
@@ -298,9 +331,23 @@ impl UnitDefinitions {
                         rad: e(x[4]),
                         factor: (*f != 1.0).then_some(*f),
                     },
+                    display_units: Vec::new(),
                 })
                 .collect(),
         }
+    }
+
+    /// Adds the display unit `name` (value in it = `factor` · value in `unit`) to the unit
+    /// `unit`, if it is one of these.
+    pub fn with_display_unit(mut self, unit: &str, name: &str, factor: f64) -> Self {
+        if let Some(u) = self.units.iter_mut().find(|u| u.name == unit) {
+            u.display_units.push(DisplayUnit {
+                name: name.into(),
+                factor: (factor != 1.0).then_some(factor),
+                offset: None,
+            });
+        }
+        self
     }
 }
 
@@ -384,6 +431,7 @@ impl ScalarVariable {
             initial: initial.map(str::to_owned),
             real: Some(RealType {
                 unit: unit.map(str::to_owned),
+                display_unit: None,
                 min: bound(min),
                 max: bound(max),
                 start,
