@@ -2,6 +2,16 @@
 //! documentation/index.html, from the compiled library of `crates/arm26-fmu` and the
 //! description and page generated from its variable table (committed in `fmu/`, checked
 //! against the table by that crate's tests).
+//!
+//! The multi-platform FMUs ([`Platform`], [`CrossBuild`], [`write_fmu_platforms`]):
+//! binaries for `linux64` (x86_64, glibc 2.17), `win64`, `darwin64` (one universal
+//! x86_64 + arm64 dylib) and `aarch64-linux` (glibc 2.17), cross-built from an x86_64
+//! Linux machine with `cargo zigbuild` (Linux and macOS) and the mingw-w64 linker
+//! (Windows). FMI 2.0 standardizes only `win32`/`win64`/`linux32`/`linux64`/`darwin32`/
+//! `darwin64` (32/64 meaning x86/x86_64); FMI 2.0.5 says any other platform uses the
+//! FMI 3.0 platform tuple, hence `binaries/aarch64-linux`. (fmpy 0.3.32 loads an FMI 2.0
+//! binary from `binaries/linux64` on ARM Linux too; an importer there that does so needs
+//! the library path given, e.g. `FMU2Slave(libraryPath=...)`.)
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -106,4 +116,455 @@ pub fn write_fmu_bytes(so: &[u8], out: &Path) -> Result<(), String> {
             ("documentation/index.html", html.as_bytes()),
         ],
     )
+}
+
+/// A platform a multi-platform FMU ships a binary for: its folder under `binaries/`, its
+/// library file and how it is cross-built from an x86_64 Linux machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Platform {
+    /// `binaries/linux64`: x86_64 Linux, linked against glibc 2.17 (`cargo zigbuild`).
+    Linux64,
+    /// `binaries/win64`: x86_64 Windows (`cargo build` with the mingw-w64 linker).
+    Win64,
+    /// `binaries/darwin64`: one universal (x86_64 + arm64) macOS dylib (`cargo zigbuild
+    /// --target universal2-apple-darwin`, with fat LTO: see [`CrossBuild::build`]); FMI
+    /// 2.0 importers load `darwin64` on both.
+    Darwin64,
+    /// `binaries/aarch64-linux`: 64-bit ARM Linux, glibc 2.17 (`cargo zigbuild`); the FMI
+    /// 3.0 platform tuple, which FMI 2.0.5 prescribes for platforms FMI 2.0 does not name.
+    Aarch64Linux,
+}
+
+impl Platform {
+    /// Every platform, in the order they are built and packaged.
+    pub const ALL: [Platform; 4] = [
+        Platform::Linux64,
+        Platform::Win64,
+        Platform::Darwin64,
+        Platform::Aarch64Linux,
+    ];
+
+    /// The folder under `binaries/`.
+    pub fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::Darwin64 => "darwin64",
+            Platform::Aarch64Linux => "aarch64-linux",
+        }
+    }
+
+    /// The platform of a `binaries/` folder name ([`Platform::folder`]).
+    pub fn from_folder(name: &str) -> Option<Platform> {
+        Platform::ALL.into_iter().find(|p| p.folder() == name)
+    }
+
+    /// The shared-library extension FMI 2.0 gives the platform.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 | Platform::Aarch64Linux => "so",
+            Platform::Win64 => "dll",
+            Platform::Darwin64 => "dylib",
+        }
+    }
+
+    /// The archive entry of the binary of `model_identifier`:
+    /// `binaries/<folder>/<model_identifier>.<extension>`.
+    pub fn entry(self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.folder(),
+            self.extension()
+        )
+    }
+
+    /// The `--target` handed to cargo (with `cargo zigbuild`'s glibc suffix on Linux).
+    pub fn cargo_target(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-unknown-linux-gnu.2.17",
+            Platform::Win64 => "x86_64-pc-windows-gnu",
+            Platform::Darwin64 => "universal2-apple-darwin",
+            Platform::Aarch64Linux => "aarch64-unknown-linux-gnu.2.17",
+        }
+    }
+
+    /// The Rust targets (rustup) the build needs.
+    pub fn rust_targets(self) -> &'static [&'static str] {
+        match self {
+            Platform::Linux64 => &["x86_64-unknown-linux-gnu"],
+            Platform::Win64 => &["x86_64-pc-windows-gnu"],
+            Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
+            Platform::Aarch64Linux => &["aarch64-unknown-linux-gnu"],
+        }
+    }
+
+    /// Whether the build goes through `cargo zigbuild` (else plain `cargo build`).
+    pub fn uses_zig(self) -> bool {
+        self != Platform::Win64
+    }
+
+    /// The folder under the target directory where cargo leaves the build's output.
+    fn output_triple(self) -> &'static str {
+        let t = self.cargo_target();
+        t.split_once(".2.").map_or(t, |(triple, _)| triple)
+    }
+
+    /// The file cargo writes for a cdylib whose library is `lib_name`.
+    pub fn library_file(self, lib_name: &str) -> String {
+        match self {
+            Platform::Linux64 | Platform::Aarch64Linux => format!("lib{lib_name}.so"),
+            Platform::Win64 => format!("{lib_name}.dll"),
+            Platform::Darwin64 => format!("lib{lib_name}.dylib"),
+        }
+    }
+}
+
+/// A cdylib of this workspace to cross-build.
+#[derive(Debug, Clone, Copy)]
+pub enum Cdylib<'a> {
+    /// The library `lib` of the workspace package `package` (`crates/arm26-fmu`: package
+    /// `arm26-fmu`, library `arm26`).
+    Package {
+        /// The cargo package (`-p`).
+        package: &'a str,
+        /// Its library name (the file is `lib<lib>.so`, `<lib>.dll`, ...).
+        lib: &'a str,
+    },
+    /// The cdylib `name` of the single source file `source` (relative to the workspace)
+    /// whose one dependency is the export crate (`crates/fmi2-export`): the `exo_fmu`
+    /// example. It is built from a manifest of its own written under the target directory
+    /// (`<target-dir>/standalone/<name>/Cargo.toml`, with the workspace's `Cargo.lock`
+    /// and `[profile.release]`), because the example itself needs the root package's
+    /// `master` feature: the whole master and, through `build.rs`, the Arm26 library once
+    /// more for every target, about 5 minutes a target on 2 cores instead of seconds.
+    Standalone {
+        /// The library name (the file is `lib<name>.so`, `<name>.dll`, ...).
+        name: &'a str,
+        /// The crate root, relative to the workspace.
+        source: &'a str,
+    },
+}
+
+impl Cdylib<'_> {
+    /// The Arm26 FMU binary (`crates/arm26-fmu`).
+    pub const ARM26: Cdylib<'static> = Cdylib::Package {
+        package: "arm26-fmu",
+        lib: "arm26",
+    };
+    /// The Exoskeleton FMU binary (the source of the `exo_fmu` example).
+    pub const EXOSKELETON: Cdylib<'static> = Cdylib::Standalone {
+        name: "exo_fmu",
+        source: "examples/exoskeleton/exo_fmu.rs",
+    };
+}
+
+/// Cross-builds the FMU binaries of the workspace at `workspace` into `target_dir` (a
+/// target directory of their own, so the everyday builds are not disturbed).
+#[derive(Debug, Clone)]
+pub struct CrossBuild {
+    /// The cargo program (`$CARGO` when run by cargo, else `cargo`).
+    pub cargo: PathBuf,
+    /// The workspace root (holding `Cargo.toml`).
+    pub workspace: PathBuf,
+    /// The target directory of the cross builds.
+    pub target_dir: PathBuf,
+}
+
+/// `program` as found on `PATH` (a name with a `/` is taken as a path).
+fn on_path(program: &str) -> Option<PathBuf> {
+    if program.contains('/') {
+        let p = PathBuf::from(program);
+        return p.is_file().then_some(p);
+    }
+    std::env::split_paths(&std::env::var_os("PATH")?)
+        .map(|d| d.join(program))
+        .find(|p| p.is_file())
+}
+
+/// Whether `cmd` runs and exits 0 (output discarded).
+fn runs(cmd: &mut std::process::Command) -> bool {
+    cmd.stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+/// The mingw-w64 C compiler and linker of the Windows build.
+pub const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
+
+impl CrossBuild {
+    /// Cross builds of `workspace` into `target_dir`, with `$CARGO` (else `cargo`).
+    pub fn new(workspace: &Path, target_dir: &Path) -> CrossBuild {
+        CrossBuild {
+            cargo: std::env::var_os("CARGO").map_or_else(|| PathBuf::from("cargo"), PathBuf::from),
+            workspace: workspace.to_path_buf(),
+            target_dir: target_dir.to_path_buf(),
+        }
+    }
+
+    /// Checks that every tool the builds of `platforms` need is there; the error names
+    /// each missing one and how to install it.
+    pub fn check_tools(&self, platforms: &[Platform]) -> Result<(), String> {
+        let mut missing = Vec::new();
+        let sysroot =
+            std::process::Command::new(std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into()))
+                .args(["--print", "sysroot"])
+                .current_dir(&self.workspace)
+                .output()
+                .ok()
+                .filter(|o| o.status.success())
+                .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+        let mut targets: Vec<&str> = platforms
+            .iter()
+            .flat_map(|p| p.rust_targets().iter().copied())
+            .collect();
+        targets.dedup();
+        match &sysroot {
+            None => missing.push("rustc (cannot run `rustc --print sysroot`)".to_owned()),
+            Some(root) => {
+                for t in targets {
+                    if !root.join("lib/rustlib").join(t).join("lib").is_dir() {
+                        missing.push(format!(
+                            "the Rust standard library for {t} (install: rustup target add {t})"
+                        ));
+                    }
+                }
+            }
+        }
+        if platforms.iter().any(|p| p.uses_zig()) {
+            if !runs(
+                std::process::Command::new(&self.cargo)
+                    .args(["zigbuild", "--help"])
+                    .current_dir(&self.workspace),
+            ) {
+                missing.push(
+                    "cargo-zigbuild (install: cargo install cargo-zigbuild --locked, or pip install cargo-zigbuild into a venv on PATH)".to_owned(),
+                );
+            }
+            let zig_bin = std::env::var("CARGO_ZIGBUILD_ZIG_PATH").unwrap_or_else(|_| "zig".into());
+            let python =
+                std::env::var("CARGO_ZIGBUILD_PYTHON_PATH").unwrap_or_else(|_| "python3".into());
+            let zig = runs(std::process::Command::new(&zig_bin).arg("version"))
+                || runs(std::process::Command::new(&python).args(["-m", "ziglang", "version"]));
+            if !zig {
+                missing.push(
+                    "zig, for cargo zigbuild: neither `zig` on PATH (or CARGO_ZIGBUILD_ZIG_PATH) \
+                     nor `python3 -m ziglang` works (install: python3 -m venv /tmp/zig && \
+                     /tmp/zig/bin/pip install ziglang, then put /tmp/zig/bin first on PATH)"
+                        .to_owned(),
+                );
+            }
+        }
+        if platforms.contains(&Platform::Win64) && on_path(&self.mingw_linker()).is_none() {
+            missing.push(format!(
+                "{} for the win64 build (install: apt-get install gcc-mingw-w64-x86-64)",
+                self.mingw_linker()
+            ));
+        }
+        if missing.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "missing tools for the cross builds:\n  - {}",
+                missing.join("\n  - ")
+            ))
+        }
+    }
+
+    /// The linker of the win64 build: `CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER`, else
+    /// [`MINGW_GCC`].
+    fn mingw_linker(&self) -> String {
+        std::env::var("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER")
+            .unwrap_or_else(|_| MINGW_GCC.into())
+    }
+
+    /// Writes the manifest of [`Cdylib::Standalone`] `name` (and the workspace's lock
+    /// file beside it, so it builds with the same dependency versions); returns its path.
+    fn standalone_manifest(&self, name: &str, source: &str) -> Result<PathBuf, String> {
+        let root_manifest = self.workspace.join("Cargo.toml");
+        let root = std::fs::read_to_string(&root_manifest)
+            .map_err(|e| format!("cannot read {}: {e}", root_manifest.display()))?;
+        let field = |key: &str| {
+            root.lines()
+                .find_map(|l| l.strip_prefix(key)?.trim_start().strip_prefix('='))
+                .map(|v| v.trim().to_owned())
+        };
+        let version = field("version").unwrap_or_else(|| "\"0.0.0\"".into());
+        let edition = field("edition").unwrap_or_else(|| "\"2021\"".into());
+        // the release profile of the workspace, verbatim
+        let profile: String = root
+            .lines()
+            .skip_while(|l| l.trim() != "[profile.release]")
+            .enumerate()
+            .take_while(|(i, l)| *i == 0 || !l.trim_start().starts_with('['))
+            .map(|(_, l)| format!("{l}\n"))
+            .collect();
+        let toml_path = |p: &Path| format!("{:?}", p.display().to_string());
+        let manifest = format!(
+            "# written by arm26::master::fmu::package::CrossBuild: the cdylib of {source}\n\
+             # with the export crate as its one dependency (see Cdylib::Standalone)\n\
+             [package]\nname = \"{name}\"\nversion = {version}\nedition = {edition}\npublish = false\n\n\
+             [lib]\nname = \"{name}\"\npath = {}\ncrate-type = [\"cdylib\"]\n\n\
+             [dependencies]\nfmi2-export = {{ path = {} }}\n\n\
+             [workspace]\n\n{profile}",
+            toml_path(&self.workspace.join(source)),
+            toml_path(&self.workspace.join("crates/fmi2-export")),
+        );
+        let dir = self.target_dir.join("standalone").join(name);
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let path = dir.join("Cargo.toml");
+        if std::fs::read_to_string(&path).ok().as_deref() != Some(manifest.as_str()) {
+            std::fs::write(&path, &manifest)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        }
+        let lock = self.workspace.join("Cargo.lock");
+        if lock.is_file() {
+            std::fs::copy(&lock, dir.join("Cargo.lock"))
+                .map_err(|e| format!("cannot copy {}: {e}", lock.display()))?;
+        }
+        Ok(path)
+    }
+
+    /// Builds `what` (release) for `platform`; returns the path of the library built.
+    pub fn build(&self, platform: Platform, what: Cdylib) -> Result<PathBuf, String> {
+        let mut cmd = std::process::Command::new(&self.cargo);
+        cmd.arg(if platform.uses_zig() {
+            "zigbuild"
+        } else {
+            "build"
+        })
+        .args(["--release", "--target", platform.cargo_target()])
+        .arg("--target-dir")
+        .arg(&self.target_dir)
+        // run in the target directory: cargo-zigbuild 0.24.1 (PyPI) left an empty `a.o`
+        // in its current directory; the manifest paths are absolute, and the target
+        // directory is inside the workspace by default, so the cargo configuration found
+        // is the same
+        .current_dir(&self.target_dir);
+        std::fs::create_dir_all(&self.target_dir)
+            .map_err(|e| format!("cannot create {}: {e}", self.target_dir.display()))?;
+        let lib = match what {
+            Cdylib::Package { package, lib } => {
+                cmd.arg("--manifest-path")
+                    .arg(self.workspace.join("Cargo.toml"))
+                    .args(["-p", package]);
+                lib
+            }
+            Cdylib::Standalone { name, source } => {
+                cmd.arg("--manifest-path")
+                    .arg(self.standalone_manifest(name, source)?);
+                name
+            }
+        };
+        if platform == Platform::Darwin64 {
+            // zig's Mach-O linker (0.17.1) accepts rustc's -exported_symbols_list and
+            // ignores it: the dylib would export every Rust symbol (about 2000). Fat LTO
+            // internalizes all but the exported functions, leaving the 34 fmi2 functions
+            // and the few symbols the linker itself adds.
+            cmd.env("CARGO_PROFILE_RELEASE_LTO", "fat");
+        }
+        if platform == Platform::Win64 {
+            cmd.env(
+                "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER",
+                self.mingw_linker(),
+            );
+        }
+        let status = cmd
+            .status()
+            .map_err(|e| format!("cannot run {}: {e}", self.cargo.display()))?;
+        if !status.success() {
+            return Err(format!(
+                "the {} build of {lib} failed ({status}): {cmd:?}",
+                platform.folder()
+            ));
+        }
+        let file = self
+            .target_dir
+            .join(platform.output_triple())
+            .join("release")
+            .join(platform.library_file(lib));
+        if file.is_file() {
+            Ok(file)
+        } else {
+            Err(format!(
+                "the {} build of {lib} left no {}",
+                platform.folder(),
+                file.display()
+            ))
+        }
+    }
+}
+
+/// Writes the FMU `out`: `files` (name, bytes: the model description, documentation, ...)
+/// and each binary of `binaries` as `binaries/<platform>/<model_identifier>.<ext>`.
+pub fn write_fmu_with(
+    model_identifier: &str,
+    files: &[(&str, &[u8])],
+    binaries: &[(Platform, Vec<u8>)],
+    out: &Path,
+) -> Result<(), String> {
+    let names: Vec<String> = binaries
+        .iter()
+        .map(|(p, _)| p.entry(model_identifier))
+        .collect();
+    let mut entries: Vec<(&str, &[u8])> = files.to_vec();
+    entries.extend(
+        names
+            .iter()
+            .zip(binaries)
+            .map(|(n, (_, b))| (n.as_str(), b.as_slice())),
+    );
+    write_archive(out, &entries)
+}
+
+/// Packages `Arm26.fmu` (`out`) with a binary for each platform of `binaries`.
+pub fn write_fmu_platforms(binaries: &[(Platform, Vec<u8>)], out: &Path) -> Result<(), String> {
+    write_fmu_with(
+        "Arm26",
+        &[
+            ("modelDescription.xml", MODEL_DESCRIPTION.as_bytes()),
+            ("documentation/index.html", DOCUMENTATION.as_bytes()),
+        ],
+        binaries,
+        out,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn platform_folders_and_targets() {
+        assert_eq!(
+            Platform::Linux64.entry("Arm26"),
+            "binaries/linux64/Arm26.so"
+        );
+        assert_eq!(Platform::Win64.entry("Arm26"), "binaries/win64/Arm26.dll");
+        assert_eq!(
+            Platform::Darwin64.entry("Arm26"),
+            "binaries/darwin64/Arm26.dylib"
+        );
+        assert_eq!(
+            Platform::Aarch64Linux.entry("Arm26"),
+            "binaries/aarch64-linux/Arm26.so"
+        );
+        assert_eq!(
+            Platform::Linux64.output_triple(),
+            "x86_64-unknown-linux-gnu"
+        );
+        assert_eq!(
+            Platform::Aarch64Linux.output_triple(),
+            "aarch64-unknown-linux-gnu"
+        );
+        assert_eq!(
+            Platform::Darwin64.output_triple(),
+            "universal2-apple-darwin"
+        );
+        assert_eq!(Platform::Win64.library_file("arm26"), "arm26.dll");
+        for p in Platform::ALL {
+            assert_eq!(Platform::from_folder(p.folder()), Some(p));
+        }
+    }
 }
