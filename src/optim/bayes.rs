@@ -443,33 +443,33 @@ fn maximise_ei(
         // quasi-Newton on the analytic gradient: of the mean, or of ln EI (smoother than
         // EI, whose tails are flat to the last digit, and scale-free)
         let found = {
-        let (mut dm, mut dv) = (vec![0.0; d], vec![0.0; d]);
-        let phi = |u: &[f64], g: &mut [f64]| {
-            if too_close(u, data, tol2) {
-                return None;
-            }
-            let (mean, var) = gp.predict_grad(u, &mut k, &mut dm, &mut dv);
-            if exploit {
-                g.copy_from_slice(&dm);
-                return Some(mean);
-            }
-            let sigma = var.sqrt();
-            let (e, de_dm, de_ds) = ei_partials(mean, sigma, best, xi);
-            if !(e > 0.0 && e.is_finite()) {
-                return None;
-            }
-            let ds = if sigma > 1e-300 { 0.5 / sigma } else { 0.0 };
-            for ((gi, &a), &b) in g.iter_mut().zip(&dm).zip(&dv) {
-                *gi = -(de_dm * a + de_ds * ds * b) / e;
-            }
-            Some(-e.ln())
-        };
-        quasi_newton(phi, u0, &unit, opts.refine_evals.max(1), 1e-9, 1e-12, 0.1).map(
-            |(u, f, _)| {
-                let e = if exploit { -f } else { (-f).exp() };
-                (u, e)
-            },
-        )
+            let (mut dm, mut dv) = (vec![0.0; d], vec![0.0; d]);
+            let phi = |u: &[f64], g: &mut [f64]| {
+                if too_close(u, data, tol2) {
+                    return None;
+                }
+                let (mean, var) = gp.predict_grad(u, &mut k, &mut dm, &mut dv);
+                if exploit {
+                    g.copy_from_slice(&dm);
+                    return Some(mean);
+                }
+                let sigma = var.sqrt();
+                let (e, de_dm, de_ds) = ei_partials(mean, sigma, best, xi);
+                if !(e > 0.0 && e.is_finite()) {
+                    return None;
+                }
+                let ds = if sigma > 1e-300 { 0.5 / sigma } else { 0.0 };
+                for ((gi, &a), &b) in g.iter_mut().zip(&dm).zip(&dv) {
+                    *gi = -(de_dm * a + de_ds * ds * b) / e;
+                }
+                Some(-e.ln())
+            };
+            quasi_newton(phi, u0, &unit, opts.refine_evals.max(1), 1e-9, 1e-12, 0.1).map(
+                |(u, f, _)| {
+                    let e = if exploit { -f } else { (-f).exp() };
+                    (u, e)
+                },
+            )
         };
         if let Some((u, e)) = found {
             if best_pt.as_ref().map_or(true, |b| e > b.1) {
