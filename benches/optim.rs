@@ -19,38 +19,14 @@
 //! and `src/optim/bayes.rs` come from these measurements.
 
 use arm26::optim::gp::{fit_ml, likelihood_evaluations, refit_ml, HyperSearch};
-use arm26::optim::problems::{branin, rosenbrock, tracking};
+use arm26::optim::problems::{branin, rosenbrock, tracking, tracking_minimum};
 use arm26::optim::rng::SplitMix64;
-use arm26::optim::{bayes_minimize, pattern_search, BayesOptions, OptimResult, PatternOptions};
+use arm26::optim::{bayes_minimize, BayesOptions, OptimResult};
 use std::convert::Infallible;
 use std::time::Instant;
 
 fn ok(v: f64) -> Result<f64, Infallible> {
     Ok(v)
-}
-
-/// The tracking cost's minimum: best of a 101 × 101 grid, refined by pattern search.
-fn tracking_minimum() -> f64 {
-    let mut best = (f64::INFINITY, vec![]);
-    for i in 0..=100 {
-        for j in 0..=100 {
-            let x = vec![
-                0.005 + 0.995 * i as f64 / 100.0,
-                0.1 + 0.6 * j as f64 / 100.0,
-            ];
-            let v = tracking(&x);
-            if v < best.0 {
-                best = (v, x);
-            }
-        }
-    }
-    let opts = PatternOptions {
-        initial_mesh: 0.01,
-        min_mesh: 1e-9,
-        ..Default::default()
-    };
-    let bounds = [(0.005, 1.0), (0.1, 0.7)];
-    pattern_search(|x: &[f64]| ok(tracking(x)), &best.1, &bounds, &opts).map_or(best.0, |r| r.f)
 }
 
 /// Evaluations until the best value first came within `tol` of `target`.

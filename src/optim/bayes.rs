@@ -629,14 +629,13 @@ pub fn bayes_minimize<E>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::optim::pattern::{pattern_search, PatternOptions};
     use std::convert::Infallible;
 
     fn ok(v: f64) -> Result<f64, Infallible> {
         Ok(v)
     }
 
-    use crate::optim::problems::{branin, rosenbrock, tracking};
+    use crate::optim::problems::{branin, rosenbrock, tracking, tracking_minimum};
 
     /// Evaluations until the best value first came within `tol` of `target`.
     fn evals_to(r: &OptimResult, target: f64, tol: f64) -> Option<usize> {
@@ -798,30 +797,6 @@ mod tests {
             "{:?}",
             r.x
         );
-    }
-
-    /// The tracking cost's minimum: best of a 101 × 101 grid, refined by pattern search.
-    fn tracking_minimum() -> f64 {
-        let mut best = (f64::INFINITY, vec![]);
-        for i in 0..=100 {
-            for j in 0..=100 {
-                let x = vec![
-                    0.005 + 0.995 * i as f64 / 100.0,
-                    0.1 + 0.6 * j as f64 / 100.0,
-                ];
-                let v = tracking(&x);
-                if v < best.0 {
-                    best = (v, x);
-                }
-            }
-        }
-        let opts = PatternOptions {
-            initial_mesh: 0.01,
-            min_mesh: 1e-9,
-            ..Default::default()
-        };
-        let bounds = [(0.005, 1.0), (0.1, 0.7)];
-        pattern_search(|x: &[f64]| ok(tracking(x)), &best.1, &bounds, &opts).map_or(best.0, |r| r.f)
     }
 
     #[test]

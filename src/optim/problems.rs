@@ -46,3 +46,30 @@ pub fn tracking(p: &[f64]) -> f64 {
     }
     cost
 }
+
+/// The tracking cost's minimum: best of a 101 × 101 grid over (u_acc, t1) in
+/// [0.005, 1] × [0.1, 0.7], refined by pattern search.
+pub fn tracking_minimum() -> f64 {
+    use crate::optim::pattern::{pattern_search, PatternOptions};
+    let mut best = (f64::INFINITY, vec![]);
+    for i in 0..=100 {
+        for j in 0..=100 {
+            let x = vec![
+                0.005 + 0.995 * i as f64 / 100.0,
+                0.1 + 0.6 * j as f64 / 100.0,
+            ];
+            let v = tracking(&x);
+            if v < best.0 {
+                best = (v, x);
+            }
+        }
+    }
+    let opts = PatternOptions {
+        initial_mesh: 0.01,
+        min_mesh: 1e-9,
+        ..Default::default()
+    };
+    let bounds = [(0.005, 1.0), (0.1, 0.7)];
+    let cost = |x: &[f64]| Ok::<f64, std::convert::Infallible>(tracking(x));
+    pattern_search(cost, &best.1, &bounds, &opts).map_or(best.0, |r| r.f)
+}
