@@ -78,10 +78,15 @@ pub fn assert_close(what: &str, got: f64, want: f64, tol: f64, scale: f64) {
 }
 
 /// The real `Arm26.fmu`, packaged once per test binary by the packaging command from the
-/// library built for this test run.
+/// library built for this test run; or, when `ARM26_TEST_FMU` names one, that FMU (so
+/// `.ci/platforms` runs the FMU tests against the multi-platform package's glibc-2.17
+/// linux64 binary).
 pub fn fmu_path() -> PathBuf {
     static FMU: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     FMU.get_or_init(|| {
+        if let Some(p) = std::env::var_os("ARM26_TEST_FMU") {
+            return PathBuf::from(p);
+        }
         let dir =
             PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("fmu-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("tmp dir");
