@@ -746,10 +746,15 @@ pub fn place_legend(
             return p;
         }
     }
-    candidates(1, yr)
-        .into_iter()
-        .min_by_key(|p| legend_hits(p, plot, xr, series))
-        .expect("eight candidates")
+    // the one-column placement crossing the fewest points (the first on ties)
+    let [first, rest @ ..] = candidates(1, yr);
+    rest.into_iter().fold(first, |best, p| {
+        if legend_hits(&p, plot, xr, series) < legend_hits(&best, plot, xr, series) {
+            p
+        } else {
+            best
+        }
+    })
 }
 
 /// Draw a grid of line panels into `stem.png` and `stem.svg`.
