@@ -122,6 +122,8 @@ pub struct Fmu {
     _lib: libloading::Library,
     /// The parsed description.
     pub description: Description,
+    /// Position of each variable in `description` by name (the first, if a name repeats).
+    by_name: std::collections::HashMap<String, usize>,
     dir: tempfile::TempDir,
     // unregisters the directory from the signal clean-up when the Fmu goes
     _guard: TemporaryGuard,
@@ -334,9 +336,14 @@ impl Fmu {
             })
         }
         .map_err(ImportError::MissingSymbol)?;
+        let mut by_name = std::collections::HashMap::new();
+        for (k, v) in description.model_variables.variables.iter().enumerate() {
+            by_name.entry(v.name.clone()).or_insert(k);
+        }
         Ok(Arc::new(Self {
             api,
             _lib: lib,
+            by_name,
             description,
             dir,
             _guard: guard,
@@ -367,11 +374,7 @@ impl Fmu {
     /// The value reference of a variable of the given type by name.
     pub fn vr(&self, name: &str, ty: VarType) -> Result<u32, ImportError> {
         let v = self
-            .description
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+            .variable(name)
             .ok_or_else(|| ImportError::UnknownVariable(name.into()))?;
         if v.var_type() != Some(ty) {
             return Err(ImportError::WrongType(
@@ -395,13 +398,16 @@ impl Fmu {
     /// The unit the description declares for a Real variable (`None` when it has none or
     /// there is no such variable).
     pub fn unit(&self, name: &str) -> Option<&str> {
-        self.description
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+        self.variable(name)
             .and_then(|v| v.real.as_ref())
             .and_then(|r| r.unit.as_deref())
+    }
+
+    /// The variable of that name (through the index built at load: a run resolves about
+    /// 180 names, and `explore` makes 10⁵ runs).
+    fn variable(&self, name: &str) -> Option<&description::ScalarVariable> {
+        let k = *self.by_name.get(name)?;
+        self.description.model_variables.variables.get(k)
     }
 
     /// Creates a Co-Simulation instance (`echo` prints the FMU's messages to stderr too).
