@@ -9,8 +9,11 @@
 //! stay valid for the life of the library. Arrays passed in are only read (or written)
 //! during the call.
 //!
+//! String variables are the slave's ([`Slave::get_string`], [`Slave::set_string`]; the
+//! defaults refuse every value reference, as for Integer and Boolean).
+//!
 //! Capabilities this crate does not offer (directional derivatives, input and output
-//! derivatives, asynchronous steps, String variables) exist, log a message and return
+//! derivatives, asynchronous steps) exist, log a message and return
 //! fmi2Error. This departs from FMI 2.0 §4.2.3, which lets a status query that cannot be
 //! answered return fmi2Discard, in favour of what the Reference FMUs do: a master that asks
 //! a synchronous FMU for an asynchronous status has a bug worth an error.
@@ -407,7 +410,9 @@ pub unsafe fn get_boolean<S: Slave>(
     }
 }
 
-/// FMUs of this crate have no String variables: nvr = 0 gives OK, anything else fmi2Error.
+/// Reads nvr String variables into value ([`Slave::get_string`]; a slave without String
+/// variables gives OK for nvr = 0, fmi2Error otherwise). Each pointer written is the
+/// slave's own text, valid until the next call on the instance (FMI 2.0 §2.1.7).
 ///
 /// # Safety
 /// FMI 2.0 contract of fmi2GetString.
@@ -426,7 +431,10 @@ pub unsafe fn get_string<S: Slave>(
             vr,
             nvr,
             value,
-            |_, _, r, _| Err(crate::slave::no_variable::<S>("String", r)),
+            |s, cx, r, v| {
+                *v = s.get_string(cx, r)?.as_ptr();
+                Ok(FMI2_OK)
+            },
         )
     }
 }
@@ -503,7 +511,9 @@ pub unsafe fn set_boolean<S: Slave>(
     }
 }
 
-/// FMUs of this crate have no String variables: nvr = 0 gives OK, anything else fmi2Error.
+/// Sets nvr String parameters or inputs ([`Slave::set_string`], which sees a NULL or
+/// non-UTF-8 value as `None`; a slave without String variables gives OK for nvr = 0,
+/// fmi2Error otherwise).
 ///
 /// # Safety
 /// FMI 2.0 contract of fmi2SetString.
@@ -513,7 +523,7 @@ pub unsafe fn set_string<S: Slave>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract; the values are never read
+    // SAFETY: forwarded contract; the values are only read
     unsafe {
         values::<S, _>(
             c,
@@ -522,7 +532,9 @@ pub unsafe fn set_string<S: Slave>(
             vr,
             nvr,
             value.cast_mut(),
-            |_, _, r, _| Err(crate::slave::no_variable::<S>("String", r)),
+            // SAFETY: each value is NULL or a zero-terminated string valid for the call
+            // (the host's contract), read here only, during the call
+            |s, cx, r, v| s.set_string(cx, r, c_str(*v)),
         )
     }
 }

@@ -8,6 +8,7 @@
 use crate::ffi::{fmi2Status, FMI2_DISCARD, FMI2_ERROR, FMI2_OK};
 use crate::logger::Logger;
 use crate::state_machine::State;
+use std::ffi::CStr;
 
 /// A refused call: the status to return and the text for the host's log.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,7 +68,7 @@ pub struct Context<'a> {
 /// Every method runs inside the panic boundary, after the state machine allowed the call
 /// and the pointers were checked. A method that refuses leaves the instance unchanged.
 /// The defaults refuse: a slave without Integer variables need not implement
-/// `get_integer`, and so on.
+/// `get_integer`, and so on (String variables likewise: `get_string`, `set_string`).
 pub trait Slave: Sized + 'static {
     /// The `modelIdentifier`: the binary is `binaries/<platform>/<MODEL_IDENTIFIER>.<ext>`.
     const MODEL_IDENTIFIER: &'static str;
@@ -137,6 +138,19 @@ pub trait Slave: Sized + 'static {
     /// Takes one Integer value (fmi2SetInteger).
     fn set_integer(&mut self, _cx: &Context, vr: u32, _value: i32) -> FmiResult {
         Err(no_variable::<Self>("Integer", vr))
+    }
+
+    /// One String value (fmi2GetString). The crate hands the host the pointer of the
+    /// returned text, which FMI 2.0 (§2.1.7) lets the host use until its next call on the
+    /// instance: return text the instance owns (a `CString` field), not a temporary.
+    fn get_string(&mut self, _cx: &Context, vr: u32) -> Result<&CStr, FmiError> {
+        Err(no_variable::<Self>("String", vr))
+    }
+
+    /// Takes one String value (fmi2SetString); `None` when the host passed NULL or text
+    /// that is not UTF-8. The text is only valid during the call: copy it.
+    fn set_string(&mut self, _cx: &Context, vr: u32, _value: Option<&str>) -> FmiResult {
+        Err(no_variable::<Self>("String", vr))
     }
 
     /// fmi2DoStep from `t` (checked by the slave against its time) by `h`.
