@@ -9,6 +9,8 @@ use arm26::master::calibration::explore::{self, Setting};
 use arm26::master::calibration::open_loop_fit::{self, FitBudget};
 use arm26::master::cosim::{self, RunSpec};
 use arm26::master::paper::control_setting::ControlParams;
+use arm26::master::paper::findings::Class;
+use arm26::master::paper::structure;
 
 fn params() -> ControlParams {
     ControlParams::load(std::path::Path::new(concat!(
@@ -89,6 +91,17 @@ fn the_bayesian_optimised_open_loop_tracks_minimum_jerk() {
         fit.t1,
         m.t2
     );
+    // an agonist burst: u_acc above both holding levels of every agonist
+    let e = open_loop_fit::equilibria(&fmu, &m, p.robot_inertia).unwrap_or_else(|e| panic!("{e}"));
+    for i in [2, 4] {
+        assert!(
+            fit.u_acc > e.u0[i].max(e.u_final[i]),
+            "u_acc {} vs muscle {i}: u0 {}, u_final {}",
+            fit.u_acc,
+            e.u0[i],
+            e.u_final[i]
+        );
+    }
     assert!(fit.simulations.0 <= FitBudget::default().bayes);
 }
 
@@ -196,14 +209,51 @@ fn one_explore_setting_runs_the_whole_pipeline_and_scores_it() {
     };
     let o = explore::evaluate(&fmu, &p, Setting::of(&p), None, &budget);
     assert!(o.error.is_none(), "{:?}", o.error);
-    assert_eq!(o.findings.len(), 17);
-    assert_eq!(o.holds, o.findings.iter().filter(|f| f.holds).count());
-    let mean = o.findings.iter().map(|f| f.margin).sum::<f64>() / 17.0;
+    assert_eq!(o.findings.len(), 16);
+    // the fitted open loops have the paper's structure: the search stays inside it
+    assert_eq!(o.structure.len(), 12);
+    assert!(o.counts(), "{:?}", structure::failures(&o.structure));
+    assert_eq!(o.holds, o.findings.iter().filter(|f| f.holds()).count());
+    let mean = o.findings.iter().map(|f| f.scaled_margin()).sum::<f64>() / 16.0;
     assert!((o.score - (o.holds as f64 + 0.5 * mean)).abs() < 1e-12);
-    assert!(o.findings.iter().all(|f| (-1.0..=1.0).contains(&f.margin)));
-    // every margin is signed like its verdict
     for f in &o.findings {
-        assert_eq!(f.holds, f.margin > 0.0, "{}: margin {}", f.name, f.margin);
+        let m = f.scaled_margin();
+        assert!((-1.0..=1.0).contains(&m), "{}: {m}", f.name);
+        // the class follows the margins: holds exactly when every margin reaches its
+        // resolution
+        let all = f.margins.iter().all(|x| x.value >= x.resolution);
+        let cond = !matches!(f.condition, Some((false, _)));
+        assert_eq!(f.class() == Class::Holds, all && cond, "{}", f.name);
+        assert_eq!(f.holds(), m >= 1.0, "{}: {m}", f.name);
     }
     assert!(o.simulations > 45);
+}
+
+#[test]
+fn a_setting_that_breaks_the_structure_does_not_count() {
+    let fmu = common::load_fmu();
+    let p = params();
+    let budget = FitBudget {
+        bayes: 12,
+        polish: 0,
+        ..FitBudget::default()
+    };
+    // braking co-contraction equal to the final one: u_dec = u_final, no braking phase of
+    // its own (the grid refuses such a ratio; a hand-made setting is checked all the same)
+    let mut s = Setting::of(&p);
+    s.dec_ratio = 1.0;
+    let o = explore::evaluate(&fmu, &p, s, None, &budget);
+    assert!(o.error.is_none(), "{:?}", o.error);
+    assert!(!o.counts());
+    assert_eq!(o.score, f64::NEG_INFINITY);
+    let broken = structure::failures(&o.structure);
+    assert_eq!(broken.len(), 3, "{broken:?}");
+    assert!(
+        broken
+            .iter()
+            .all(|b| b.contains("braking co-contraction strictly below the final one")),
+        "{broken:?}"
+    );
+    // and it is never the default
+    assert!(explore::most_robust(std::slice::from_ref(&o)).is_none());
 }

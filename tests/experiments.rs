@@ -53,51 +53,98 @@ fn every_experiment_runs_and_the_unperturbed_feedback_is_exactly_zero() {
     );
 }
 
+/// The class of each finding with the committed parameters.
+const EXPECTED: &[(&str, arm26::master::paper::findings::Class)] = {
+    use arm26::master::paper::findings::Class::Holds;
+    &[
+        ("open loop tracks minimum jerk", Holds),
+        ("inertia_plus: early velocity ↓ and dysmetria ↑", Holds),
+        ("inertia_minus: early velocity ↑ and dysmetria ↓", Holds),
+        ("damping_plus: early velocity ↓ and dysmetria ↓", Holds),
+        ("damping_minus: early velocity ↑ and dysmetria ↑", Holds),
+        ("overshoots with the open-loop muscle model", Holds),
+        ("without feedback misses the target", Holds),
+        ("oscillates around the target", Holds),
+        ("static: feedback share below", Holds),
+        ("inertia_plus raises muscle, contact", Holds),
+        ("flexion_with: the pulse raises", Holds),
+        ("flexion_against: the pulse lowers", Holds),
+        ("extension_with: the pulse raises", Holds),
+        ("extension_against: the pulse lowers", Holds),
+        ("dynamic: feedback share below", Holds),
+        ("flexion with a pulse against the movement raises", Holds),
+    ]
+};
+
 #[test]
-fn the_papers_findings_hold_or_are_reported_as_failing() {
+fn the_papers_findings_are_classed_and_the_structure_is_the_papers() {
+    use arm26::master::output::summary;
+    use arm26::master::paper::findings::{Class, Margin, ANGLE};
     let r = report();
     assert_eq!(r.findings.len(), 16);
-    let holds = |needle: &str| {
-        r.findings
+    // the committed setting is the paper's controller: every structure check is met
+    assert_eq!(r.structure.len(), 12);
+    assert!(
+        arm26::master::paper::structure::all_hold(&r.structure),
+        "{:?}",
+        arm26::master::paper::structure::failures(&r.structure)
+    );
+    // the class of every finding with the committed parameters (params/control.json,
+    // chosen by `arm26 explore`): a change in either direction is noticed
+    for (needle, class) in EXPECTED {
+        let f = r
+            .findings
             .iter()
             .find(|f| f.name.contains(needle))
-            .map(|f| f.holds)
-            .unwrap_or_else(|| panic!("finding {needle:?} missing"))
-    };
-    // hold with the committed parameters (params/control.json, chosen by `arm26 explore`)
-    for f in [
-        "open loop tracks minimum jerk",
-        "inertia_plus: early velocity ↓ and dysmetria ↑",
-        "inertia_minus: early velocity ↑ and dysmetria ↓",
-        "damping_plus: early velocity ↓ and dysmetria ↓",
-        "damping_minus: early velocity ↑ and dysmetria ↑",
-        "overshoots with the open-loop muscle model",
-        "without feedback misses the target",
-        "oscillates around the target",
-        "static: feedback share below",
-        "inertia_plus raises muscle, contact",
-        "flexion_with: the pulse raises",
-        "flexion_against: the pulse lowers",
-        "extension_with: the pulse raises",
-        "extension_against: the pulse lowers",
-        "flexion with a pulse against the movement raises",
-        "dynamic: feedback share below",
-    ] {
-        assert!(
-            holds(f),
-            "expected to hold: {f}\n{}",
-            arm26::master::output::summary::summary_terminal(r)
+            .unwrap_or_else(|| panic!("finding {needle:?} missing"));
+        assert_eq!(
+            f.class(),
+            *class,
+            "{needle}: {}\n{}",
+            f.margin_text(),
+            summary::summary_terminal(r)
         );
     }
-    // all 16 hold with them; the summary says so and marks none as failing
-    let md = arm26::master::output::summary::summary_markdown(r);
-    assert!(md.contains("| finding | holds | detail |") && !md.contains("**no**"));
-    assert!(md.contains("16 of 16"), "{md}");
-    // a failing finding is marked, not hidden
-    let mut failing = r.clone();
-    failing.findings[3].holds = false;
-    let md = arm26::master::output::summary::summary_markdown(&failing);
-    assert!(md.contains("**no**") && md.contains("15 of 16"), "{md}");
+    let md = summary::summary_markdown(r);
+    assert!(md.contains(&summary::tally_line(r)), "{md}");
+    assert!(md.contains("every check met"), "{md}");
+    // a finding pushed below its resolution is reported as such, and not counted
+    let mut weak = r.clone();
+    weak.findings[5].margins = vec![Margin::new("Δd muscle model", 0.06, "°", ANGLE)];
+    assert_eq!(weak.findings[5].class(), Class::BelowResolution);
+    let md = summary::summary_markdown(&weak);
+    assert!(md.contains("**holds, below resolution**"), "{md}");
+    let tally = arm26::master::paper::findings::tally;
+    let ((h0, b0, f0), (h1, b1, f1)) = (tally(&r.findings), tally(&weak.findings));
+    let want = match r.findings[5].class() {
+        Class::Holds => (h0 - 1, b0 + 1, f0),
+        Class::BelowResolution => (h0, b0, f0),
+        Class::Fails => (h0, b0 + 1, f0 - 1),
+    };
+    assert_eq!((h1, b1, f1), want);
+    // a broken structure is shouted, not hidden
+    let mut broken = r.clone();
+    broken.structure[0].holds = false;
+    let md = summary::summary_markdown(&broken);
+    assert!(
+        md.contains("**BROKEN: this setting is not the paper's controller**"),
+        "{md}"
+    );
+    assert!(summary::summary_terminal(&broken).contains("structure of the open loops BROKEN"));
+}
+
+/// The README quotes the findings of `reproduce` word for word: its block is the one the
+/// summary writes.
+#[test]
+fn the_readme_quotes_the_findings_as_the_summary_states_them() {
+    let r = report();
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    let block = arm26::master::output::summary::readme_findings(r);
+    assert!(
+        readme.contains(&block),
+        "README.md must contain, verbatim:\n{block}"
+    );
 }
 
 #[test]
@@ -193,7 +240,7 @@ fn table1_is_zero_when_the_targets_are_the_model_itself() {
             .iter()
             .find(|d| d.0 == c && d.1 == "closed_50ms")
             .expect("delta");
-        // damping_minus runs away (no dysmetria): give it finite stand-ins
+        // a case without a dysmetria (a runaway) gets a finite stand-in
         let (dv, dd) = (d.2, if d.3.is_finite() { d.3 } else { 0.0 });
         csv.push_str(&format!(
             "{c},{dv},1.0,{dd},1.0,the model's own closed-loop deltas\n"

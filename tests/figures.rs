@@ -646,3 +646,53 @@ fn heat_maps_have_a_colour_bar() {
     );
     assert!(has_text(&svg, "Best score"), "the colour bar has no label");
 }
+
+#[test]
+fn the_stimulation_figure_marks_each_level_and_phase() {
+    use arm26::control::Triphasic;
+    use arm26::master::output::paper_figures::stimulation_panel;
+    let p = Triphasic {
+        u0: [0.15, 0.15, 0.107, 0.177, 0.136, 0.151],
+        u_acc: 0.25,
+        u_min: 0.005,
+        t1: 0.2,
+        t2: 0.7,
+        u_dec: [0.15, 0.15, 0.083, 0.058, 0.079, 0.075],
+        u_final: [0.15, 0.15, 0.168, 0.116, 0.158, 0.149],
+        agonists: [false, false, true, false, true, false],
+        involved: [false, false, true, true, true, true],
+    };
+    let panel = stimulation_panel("A  flexion", &p, 1.0);
+    // the four elbow muscles, each a step line through its four levels
+    assert_eq!(panel.series.len(), 4);
+    let flexor = &panel.series[0];
+    assert!(
+        flexor.label.starts_with(
+            "Elbow_flexor (agonist): u0 0.107, u_acc 0.250, u_dec 0.083, u_final 0.168"
+        ),
+        "{}",
+        flexor.label
+    );
+    assert_eq!(flexor.x, vec![0.0, 0.1, 0.1, 0.2, 0.2, 0.7, 0.7, 1.0]);
+    assert_eq!(
+        flexor.y,
+        vec![0.107, 0.107, 0.25, 0.25, 0.083, 0.083, 0.168, 0.168]
+    );
+    assert!(panel.series[1]
+        .label
+        .contains("(antagonist): u0 0.177, u_min 0.005"));
+    assert_eq!(panel.series[1].y[2], 0.005);
+    // the phases are shaded
+    assert_eq!(panel.bands.len(), 2);
+    assert_eq!((panel.bands[0].from, panel.bands[0].to), (0.1, 0.2));
+    assert_eq!((panel.bands[1].from, panel.bands[1].to), (0.2, 0.7));
+    let styles: Vec<Style> = panel.series.iter().map(|s| s.style).collect();
+    assert_eq!(distinct_styles(&styles), styles, "one look per muscle");
+    let dir = out_dir("fig3");
+    let stem = dir.join("fig3_stimulation");
+    line_figure(&stem, "Figure 3", &[panel.clone(), panel], 1).unwrap();
+    let (svg, png) = outputs(&stem);
+    assert!(has_text(&svg, "Figure 3"));
+    assert!(svg.contains("u_acc 0.250"), "the levels are in the legend");
+    assert!(png.height > png.width / 2, "two panels stacked");
+}

@@ -57,9 +57,9 @@ enum Command {
     },
     /// Lists the experiments.
     List,
-    /// Sweeps the unknown assumptions (u_des, u_des,dec, robot inertia, start angle,
-    /// duration) in parallel, refines around the best, and scores each setting by the
-    /// paper's findings; writes <out>/explore.csv, explore.md, explore_heatmap.png/.svg and
+    /// Sweeps the unknown assumptions (u_des, u_des,dec / u_des, robot inertia and damping,
+    /// start angle, duration) in parallel under the paper's structure of the open loop,
+    /// refines around the best, and scores each setting by the paper's findings; writes <out>/explore.csv, explore.md, explore_heatmap.png/.svg and
     /// explore_best.json; --write puts the best setting into the parameter file.
     Explore {
         #[command(flatten)]
@@ -67,11 +67,12 @@ enum Command {
         /// Replace the parameter file (--params) with the best setting.
         #[arg(long)]
         write: bool,
-        /// A 16-setting grid instead of the full 540 (a quick look, or a test).
+        /// A 16-setting grid instead of the full 576 (a quick look, or a test).
         #[arg(long)]
         quick: bool,
-        /// Replace axes of the grid: "u_des=0.1,0.2 duration=0.5" (u_des_dec as multiples
-        /// of u_des; axes: u_des u_des_dec robot_inertia start_deg duration).
+        /// Replace axes of the grid: "u_des=0.1,0.2 duration=0.5" (axes: u_des dec_ratio
+        /// robot_inertia robot_damping start_deg duration; dec_ratio = u_des,dec / u_des in
+        /// (0, 1)).
         #[arg(long)]
         levels: Option<String>,
         /// Simulations of each open-loop Bayesian optimisation.
@@ -370,24 +371,30 @@ fn explore(
         .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let md = explore_report::write(&x, run.path(), start.elapsed().as_secs_f64())?;
-    let Some(best) = x.ranked.first().filter(|b| b.error.is_none()) else {
-        return Err("explore: every setting failed (see explore.csv)".into());
+    let Some(best) = explore::most_robust(&x.ranked) else {
+        return Err(
+            "explore: no setting ran with the paper's structure of the open loop (see explore.csv)"
+                .into(),
+        );
     };
     let (same, near) = explore::robustness(&x.ranked, best);
     let mut p = best.params.clone();
     let s = best.setting;
     p.provenance = format!(
-        "Assumptions chosen by `arm26 explore` ({} + {} settings): u_des {}, u_des_dec {}, robot inertia {} kg m2, start {} deg, duration {} s; score {:.3}, {} of {} findings hold; {same} of {near} grid neighbours hold as many. Open loops by Bayesian optimisation ({} simulations each). Everything else from: {}",
+        "Assumptions chosen by `arm26 explore` ({} + {} settings, {} with the paper's structure of the open loop): the most robust of the settings holding the most findings above resolution: u_des {}, u_des_dec {} ({} u_des), robot inertia {} kg m2, robot damping {} N m s/rad, start {} deg, duration {} s; {} of {} findings hold, score {:.3}; {same} of {near} grid neighbours hold as many. u_acc and t1: Bayesian optimisation inside the structure ({} simulations each). Everything else from: {}",
         x.counts.0,
         x.counts.1,
+        x.ranked.iter().filter(|o| o.counts()).count(),
         s.u_des,
-        s.u_des_dec,
+        s.u_des_dec(),
+        s.dec_ratio,
         s.robot_inertia,
+        s.robot_damping,
         s.start_deg,
         s.duration,
-        best.score,
         best.holds,
         best.findings.len(),
+        best.score,
         bayes_evals,
         params.provenance
     );

@@ -8,6 +8,10 @@
 //!    (closed loop, 50 ms), each evaluation running the unperturbed reference and the four
 //!    cases in parallel (rayon), each through its own FMU instance.
 //!
+//! The open-loop search stays inside the paper's structure of the triphasic pattern
+//! ([`crate::master::paper::structure`]), and the report lists its checks for every
+//! movement.
+//!
 //! Eq. 5 needs experimental targets ([`Targets`], a file the user supplies); without them
 //! step 3 is not run and the parameters keep their k_p, k_d, u_des,dec.
 //!
@@ -50,7 +54,7 @@ pub fn static_deltas(
 ) -> Result<(RunResult, Deltas), MasterError> {
     let sign = (p.flexion.end_deg - p.flexion.start_deg).signum();
     let reference = cosim::run(fmu, &movement_spec(p, &p.flexion, open, "reference"))?;
-    let base = criteria::evaluate(&reference.trace, sign);
+    let base = criteria::evaluate(&reference.trace, sign, false);
     let lam: Arc<SpindleReference> = Arc::new(reference.spindle.clone());
     let deltas: Vec<Result<(f64, f64), MasterError>> = CASES
         .par_iter()
@@ -72,7 +76,7 @@ pub fn static_deltas(
             }
             match cosim::run(fmu, &s) {
                 Ok(r) => {
-                    let c = criteria::evaluate(&r.trace, sign);
+                    let c = criteria::evaluate(&r.trace, sign, false);
                     Ok((
                         c.early_velocity - base.early_velocity,
                         c.dysmetria - base.dysmetria,
@@ -202,7 +206,15 @@ pub fn fit_reflex(
         let (_, d) = static_deltas(fmu, &q, open, Some(q.reflex.long_delay))?;
         Ok(eq5(targets, &d).iter().sum())
     };
-    let b = search.bounds;
+    // u_des,dec stays below u_des: the paper's braking co-contraction is the lower one
+    let mut b = search.bounds;
+    b[2].1 = b[2].1.min(p.flexion.u_des * (1.0 - 1e-3));
+    if !(b[2].1 > b[2].0) {
+        return Err(MasterError::Config(format!(
+            "reflex-gain search: u_des = {} leaves no room for u_des,dec in [{}, u_des)",
+            p.flexion.u_des, b[2].0
+        )));
+    }
     let x0 = [
         p.reflex.kp.clamp(b[0].0, b[0].1),
         p.reflex.kd.clamp(b[1].0, b[1].1),
@@ -241,6 +253,8 @@ pub struct Calibration {
     pub deltas: Option<(Deltas, Deltas)>,
     /// Simulations made in all (equilibrium queries not counted).
     pub simulations: usize,
+    /// The paper's structure checks of every calibrated open loop.
+    pub structure: Vec<crate::master::paper::structure::StructureCheck>,
 }
 
 fn movements(p: &mut ControlParams) -> [(&'static str, &mut Movement); 3] {
@@ -281,6 +295,7 @@ pub fn calibrate(
     };
     let mut open_loops = Vec::new();
     let mut equilibria = Vec::new();
+    let mut structure = Vec::new();
     let p_fixed = q.clone();
     for (name, m) in movements(&mut q) {
         progress(&format!("step 1+2: equilibria and open loop of the {name}"));
@@ -288,10 +303,14 @@ pub fn calibrate(
         simulations += fit.simulations.0 + fit.simulations.1;
         m.u_acc = fit.u_acc;
         m.t1 = fit.t1;
-        equilibria.push((
-            name.to_string(),
-            open_loop_fit::equilibria(fmu, m, p_fixed.robot_inertia)?,
+        let e = open_loop_fit::equilibria(fmu, m, p_fixed.robot_inertia)?;
+        structure.extend(crate::master::paper::structure::check(
+            name,
+            &open_loop_fit::pattern(m, &e),
+            m.u_des,
+            m.u_des_dec,
         ));
+        equilibria.push((name.to_string(), e));
         open_loops.push((name.to_string(), fit));
     }
     let (table1, deltas) = match targets {
@@ -318,6 +337,7 @@ pub fn calibrate(
         table1,
         deltas,
         simulations,
+        structure,
     })
 }
 

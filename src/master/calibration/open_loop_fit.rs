@@ -19,6 +19,7 @@ use crate::control::{MinJerk, Triphasic};
 use crate::master::cosim::{self, MasterError, RunSpec, StaticProbe};
 use crate::master::fmu::importer::Fmu;
 use crate::master::paper::control_setting::{ControlParams, Movement};
+use crate::master::paper::structure::BURST;
 use crate::master::trace::Trace;
 use crate::model::N_MUSCLES;
 use crate::optim::{self, BayesOptions, OptimError, PatternOptions};
@@ -300,11 +301,17 @@ pub struct OpenLoopFit {
     pub stop: String,
 }
 
-/// Bounds of the open-loop search: u_acc ∈ [u_min, 0.6], t1 ∈ [0.1 s + dt, t2].
-pub fn open_loop_bounds(m: &Movement, dt: f64) -> [(f64, f64); 2] {
+/// Bounds of the open-loop search, derived from the equilibria so that every point inside
+/// has the paper's structure: u_acc ∈ [(1 + [`BURST`]) · max over the agonists of (u0,
+/// u_final), 1], t1 ∈ [0.1 s + dt, t2 − dt].
+pub fn open_loop_bounds(pattern: &Triphasic, dt: f64) -> [(f64, f64); 2] {
+    let hold = (0..N_MUSCLES)
+        .filter(|&i| pattern.agonists[i] && pattern.involved[i])
+        .map(|i| pattern.u0[i].max(pattern.u_final[i]))
+        .fold(0.0f64, f64::max);
     [
-        (m.u_min, 0.6),
-        (crate::control::triphasic::ONSET + dt, m.t2),
+        ((hold * (1.0 + BURST)).min(1.0), 1.0),
+        (crate::control::triphasic::ONSET + dt, pattern.t2 - dt),
     ]
 }
 
@@ -343,7 +350,7 @@ pub fn fit_open_loop(
             Err(e) => Err(e),
         }
     };
-    let bounds = open_loop_bounds(m, dt.min(p.dt));
+    let bounds = open_loop_bounds(&base, dt.min(p.dt));
     let inside = |v: f64, (lo, hi): (f64, f64)| v.clamp(lo, hi);
     let start = vec![inside(m.u_acc, bounds[0]), inside(m.t1, bounds[1])];
     let opts = BayesOptions {

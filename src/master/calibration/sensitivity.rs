@@ -13,8 +13,12 @@
 //! equilibria are recomputed for each change. All evaluations run in parallel (rayon).
 //!
 //! The reflex delay is a whole number of communication steps (the spindle's delay line);
-//! ±1 % of 50 ms is not, so the delay's row runs at a communication step of 1 % of the
-//! delay (0.5 ms), its base included.
+//! ±1 % of 50 ms is not, so every row runs at a communication step of 1 % of the delay
+//! (0.5 ms), the base included: the rows are then differences on one grid and comparable
+//! with each other (a row on another grid would carry that grid's own error, which at 1 ms
+//! is of the size of the reflex parameters' whole effect on the dysmetria). Four decimals
+//! are printed: the reflex rows are small (the feedback is a few percent of the
+//! stimulation), and at three two different small numbers can look the same.
 
 use crate::control::ReflexGains;
 use crate::master::calibration::calibrate::movement_spec;
@@ -119,19 +123,16 @@ pub struct Sensitivity {
 /// Computes every sensitivity, in parallel. A perturbed setting that fails (a runaway, an
 /// infeasible equilibrium) gives NaN for its entries; a failing base is an error.
 pub fn sensitivity(fmu: &Arc<Fmu>, p: &ControlParams) -> Result<Sensitivity, MasterError> {
-    let base = criteria_of(fmu, p)?;
-    let delay_row = PARAMETERS.len() - 1;
     let mut fine = p.clone();
     fine.dt = p.reflex.long_delay * STEPS[0];
-    let fine_base = criteria_of(fmu, &fine)?;
+    let base = criteria_of(fmu, &fine)?;
     let jobs: Vec<(usize, usize, f64)> = (0..PARAMETERS.len())
         .flat_map(|k| (0..STEPS.len()).flat_map(move |e| [(k, e, 1.0), (k, e, -1.0)]))
         .collect();
     let values: Vec<[f64; 3]> = jobs
         .par_iter()
         .map(|&(k, e, sign)| {
-            let at = if k == delay_row { &fine } else { p };
-            criteria_of(fmu, &scaled(at, k, 1.0 + sign * STEPS[e])).unwrap_or([f64::NAN; 3])
+            criteria_of(fmu, &scaled(&fine, k, 1.0 + sign * STEPS[e])).unwrap_or([f64::NAN; 3])
         })
         .collect();
     let mut s = vec![[[f64::NAN; 3]; 2]; PARAMETERS.len()];
@@ -140,15 +141,14 @@ pub fn sensitivity(fmu: &Arc<Fmu>, p: &ControlParams) -> Result<Sensitivity, Mas
             continue;
         }
         let (up, down) = (values[j], values[j + 1]);
-        let b = if k == delay_row { fine_base } else { base };
         for c in 0..3 {
-            s[k][e][c] = (up[c] - down[c]) / (2.0 * STEPS[e] * b[c]);
+            s[k][e][c] = (up[c] - down[c]) / (2.0 * STEPS[e] * base[c]);
         }
     }
     Ok(Sensitivity {
         base,
         s,
-        simulations: 5 * (jobs.len() + 2),
+        simulations: 5 * (jobs.len() + 1),
     })
 }
 
@@ -160,7 +160,7 @@ pub fn markdown(x: &Sensitivity, wall_seconds: f64) -> String {
     );
     let _ = writeln!(
         s,
-        "Criteria at the parameters: early velocity {:.3} °/s, dysmetria (inertia +) {:.3}°, velocity quotient {:.3}.\n",
+        "Criteria at the parameters (communication step 0.5 ms): early velocity {:.3} °/s, dysmetria (inertia +) {:.3}°, velocity quotient {:.3}.\n",
         x.base[0], x.base[1], x.base[2]
     );
     s.push_str("| parameter |");
@@ -171,7 +171,7 @@ pub fn markdown(x: &Sensitivity, wall_seconds: f64) -> String {
     for (k, name) in PARAMETERS.iter().enumerate() {
         let _ = write!(s, "| {name} |");
         for c in 0..3 {
-            let _ = write!(s, " {:+.3} | {:+.3} |", x.s[k][0][c], x.s[k][1][c]);
+            let _ = write!(s, " {:+.4} | {:+.4} |", x.s[k][0][c], x.s[k][1][c]);
         }
         s.push('\n');
     }

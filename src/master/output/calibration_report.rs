@@ -45,6 +45,25 @@ pub fn markdown(c: &Calibration, wall_seconds: f64) -> String {
             f.stop
         );
     }
+    let _ = writeln!(
+        s,
+        "\nThe search of u_acc and t1 stays inside the paper's structure (u_acc above the agonists' u0 and u_final, t1 < t2). Structure checks of the calibrated open loops: {}\n\n| movement | requirement | met | numbers |\n|---|---|---|---|",
+        if crate::master::paper::structure::all_hold(&c.structure) {
+            "every check met"
+        } else {
+            "**BROKEN**"
+        }
+    );
+    for k in &c.structure {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} |",
+            k.movement,
+            k.requirement,
+            if k.holds { "yes" } else { "**no**" },
+            k.detail
+        );
+    }
     s.push_str("\n## Step 3: reflex gains by generalised pattern search on eq. 5\n\n");
     match &c.reflex {
         Some(r) => {

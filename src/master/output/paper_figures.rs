@@ -1,12 +1,16 @@
-//! The paper's figures from a [`Report`]: 5A/5B (static perturbations), 6A–D (open loop,
+//! The paper's figures from a [`Report`]: 3 (the triphasic stimulation of each movement),
+//! 5A/5B (static perturbations), 6A–D (open loop,
 //! closed loop, torque-driven without and with feedback), 7A/7B (torque pulses), 8 (pulses: the
 //! same four models) and 9A/9B (internal forces of the elbow flexor), each as PNG and SVG.
 
+use crate::control::triphasic::ONSET;
+use crate::control::Triphasic;
 use crate::master::output::figures::{
     bar_figure, line_figure, scatter_figure, Band, Bar, FigureError, Panel, Point, Series, Style,
 };
 use crate::master::paper::experiments::Report;
 use crate::master::trace::Trace;
+use crate::model::MUSCLE_NAMES;
 use std::path::Path;
 
 const STATIC: [(&str, &str); 4] = [
@@ -145,12 +149,93 @@ fn dynamic_runs(variant: &str) -> Vec<(String, String)> {
     .collect()
 }
 
+/// One panel of Fig. 3: each involved muscle's open-loop stimulation over [0, `end`] as a
+/// step line, its four levels (u0, the acceleration phase's, u_dec, u_final) in its legend
+/// entry, and the acceleration and braking phases shaded.
+pub fn stimulation_panel(title: &str, p: &Triphasic, end: f64) -> Panel {
+    let mid = 0.5 * (ONSET + p.t1);
+    let acc = p.open_loop(mid);
+    let times = [0.0, ONSET, p.t1, p.t2, end];
+    let mut series = Vec::new();
+    for (k, i) in (0..MUSCLE_NAMES.len())
+        .filter(|&i| p.involved[i])
+        .enumerate()
+    {
+        let levels = [p.u0[i], acc[i], p.u_dec[i], p.u_final[i]];
+        let (mut x, mut y) = (Vec::new(), Vec::new());
+        for (j, v) in levels.iter().enumerate() {
+            x.extend([times[j], times[j + 1]]);
+            y.extend([*v, *v]);
+        }
+        let role = if p.agonists[i] {
+            "agonist"
+        } else {
+            "antagonist"
+        };
+        let acc_name = if p.agonists[i] { "u_acc" } else { "u_min" };
+        series.push(Series::new(
+            format!(
+                "{} ({role}): u0 {:.3}, {acc_name} {:.3}, u_dec {:.3}, u_final {:.3}",
+                MUSCLE_NAMES[i], levels[0], levels[1], levels[2], levels[3]
+            ),
+            x,
+            y,
+            if p.agonists[i] {
+                Style::solid(k)
+            } else {
+                Style::dashed(k)
+            },
+        ));
+    }
+    Panel {
+        title: title.into(),
+        x_label: "time [s]".into(),
+        y_label: "stimulation u_open [–]".into(),
+        series,
+        bands: vec![
+            Band {
+                label: format!("acceleration (0.1 s – t1 = {:.3} s)", p.t1),
+                from: ONSET,
+                to: p.t1,
+                colour: 1,
+            },
+            Band {
+                label: format!("braking (t1 – t2 = {:.2} s)", p.t2),
+                from: p.t1,
+                to: p.t2,
+                colour: 0,
+            },
+        ],
+    }
+}
+
 /// Writes every figure into `dir` (created if needed). Figures whose runs are missing (a
 /// partial `arm26 run`) are skipped.
 pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
     let _ = std::fs::create_dir_all(dir);
     let mut written = Vec::new();
     let has = |name: &str| r.run(name).is_some();
+    if !r.open_loops.is_empty() {
+        let end = r
+            .run("reference")
+            .and_then(|x| x.trace.time.last().copied())
+            .unwrap_or(1.0);
+        let panels: Vec<Panel> = r
+            .open_loops
+            .iter()
+            .zip(["A", "B", "C"])
+            .map(|((name, p, _), letter)| {
+                stimulation_panel(&format!("{letter}  {}", name.replace('_', ", ")), p, end)
+            })
+            .collect();
+        line_figure(
+            &dir.join("fig3_stimulation"),
+            "Figure 3: triphasic open-loop stimulation of each movement",
+            &panels,
+            1,
+        )?;
+        written.push("fig3_stimulation".into());
+    }
     if has("static_inertia_plus_closed_50ms") {
         line_figure(
             &dir.join("fig5b_static_closed_loop"),

@@ -2,30 +2,77 @@
 //! table for the terminal) of the open loops, the criteria, the static deltas, the velocity
 //! quotients and the findings.
 
+use crate::master::paper::criteria::Ending;
 use crate::master::paper::experiments::Report;
+use crate::master::paper::findings::{self, Class};
+use crate::master::paper::structure;
 use crate::master::paper::targets::{Targets, CASES};
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// The line that counts the findings by class (the same in `summary.md`, the terminal and
+/// the README).
+pub fn tally_line(r: &Report) -> String {
+    let (h, b, f) = findings::tally(&r.findings);
+    format!(
+        "{h} of {} findings hold above resolution; {b} hold below resolution; {f} fail.",
+        r.findings.len()
+    )
+}
+
+/// The findings as the README quotes them: the tally line, then one table row per finding
+/// with its class and margins, word for word as in `summary.md` (a test compares the
+/// README with this).
+pub fn readme_findings(r: &Report) -> String {
+    let mut s = format!(
+        "{}\n\n| finding | class | margins |\n|---|---|---|\n",
+        tally_line(r)
+    );
+    for f in &r.findings {
+        let _ = writeln!(s, "| {} | {} | {} |", f.name, f.class(), f.margin_text());
+    }
+    s
+}
+
 /// The summary as Markdown.
 pub fn summary_markdown(r: &Report) -> String {
     let mut s = String::from("# Arm26: the paper's experiments through Arm26.fmu\n\n");
-    s.push_str("## Findings (model-spec §8.1)\n\n| finding | holds | detail |\n|---|---|---|\n");
+    s.push_str("## Findings (model-spec §8.1)\n\nEach finding is classed by its margins against resolutions an experiment could see (0.5° for angles, 2 °/s for early velocities, 0.1 for quotients, 2 percentage points for feedback shares, 5 N for forces, 0.1° for the tracking; src/master/paper/findings.rs says why): `holds` when every margin reaches its resolution, `holds, below resolution` when all are positive but one is smaller, `fails` otherwise.\n\n| finding | class | margins | detail |\n|---|---|---|---|\n");
     for f in &r.findings {
+        let class = f.class();
+        let shown = if class == Class::Holds {
+            class.to_string()
+        } else {
+            format!("**{class}**")
+        };
         let _ = writeln!(
             s,
-            "| {} | {} | {} |",
+            "| {} | {shown} | {} | {} |",
             f.name,
-            if f.holds { "yes" } else { "**no**" },
+            f.margin_text(),
             f.detail
         );
     }
-    let n_ok = r.findings.iter().filter(|f| f.holds).count();
-    let _ = writeln!(
-        s,
-        "\n{n_ok} of {} findings hold with these parameters.\n",
-        r.findings.len()
-    );
+    let _ = writeln!(s, "\n{}\n", tally_line(r));
+    if !r.structure.is_empty() {
+        let ok = structure::all_hold(&r.structure);
+        let _ = writeln!(
+            s,
+            "## Structure of the open loops (paper §2.2.2, Fig. 3): {}\n\n| movement | requirement | met | numbers |\n|---|---|---|---|",
+            if ok { "every check met" } else { "**BROKEN: this setting is not the paper's controller**" }
+        );
+        for c in &r.structure {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} |",
+                c.movement,
+                c.requirement,
+                if c.holds { "yes" } else { "**no**" },
+                c.detail
+            );
+        }
+        s.push('\n');
+    }
     s.push_str("## Open loops\n\n| movement | u_acc | t1 [s] | t2 [s] | RMS to minimum jerk [°] |\n|---|---|---|---|---|\n");
     for (name, p, rms) in &r.open_loops {
         let _ = writeln!(
@@ -37,7 +84,11 @@ pub fn summary_markdown(r: &Report) -> String {
     if !r.static_deltas.is_empty() {
         s.push_str("\n## Static perturbations (Bhanpuri 2014): perturbed minus reference\n\n| case | variant | Δ early velocity [°/s] | Δ dysmetria [°] |\n|---|---|---|---|\n");
         for (c, v, dv, dd) in &r.static_deltas {
-            let _ = writeln!(s, "| {c} | {v} | {dv:+.3} | {dd:+.3} |");
+            let shown = match r.run(&format!("static_{c}_{v}")).map(|x| x.criteria.ending) {
+                Some(e @ (Ending::Runaway(..) | Ending::NoCorrection)) => e.show(f64::NAN, 0),
+                _ => format!("{dd:+.3}"),
+            };
+            let _ = writeln!(s, "| {c} | {v} | {dv:+.3} | {shown} |");
         }
         s.push_str("\nThe paper's Table 1 (eq. 5 per case) needs the experimental means and SDs of Bhanpuri 2014, which are not available here: pass them with `--targets FILE` (format in src/master/targets.rs).\n");
     }
@@ -47,20 +98,30 @@ pub fn summary_markdown(r: &Report) -> String {
             let _ = writeln!(s, "| {c} | {v} | {q1:.3} | {q2:.3} |");
         }
     }
-    s.push_str("\n## Criteria of every run\n\n| run | early velocity [°/s] | dysmetria [°] | final angle [°] | feedback share [%] | peak F_MTU flexor [N] | peak contact [N] | peak elbow constraint [N] |\n|---|---|---|---|---|---|---|---|\n");
+    s.push_str("\n## Criteria of every run\n\nPeaks are taken over the movement (from its onset at 0.1 s); a rise is the largest excess over the run's unperturbed reference at the same time (– for a reference itself). Dysmetria is not defined for the pulse runs (the paper judges them by velocity quotients).\n\n| run | early velocity [°/s] | dysmetria [°] | final angle [°] | feedback share [%] | peak F_MTU flexor [N] | rise [N] | peak contact [N] | rise [N] | peak elbow constraint [N] | rise [N] |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for run in &r.runs {
         let c = &run.criteria;
+        let rise = |k: usize| {
+            if run.reference.is_some() {
+                format!("{:+.1}", run.force_rise[k])
+            } else {
+                "–".into()
+            }
+        };
         let _ = writeln!(
             s,
-            "| {} | {:.2} | {:.3} | {:.2} | {:.2} | {:.1} | {:.1} | {:.1} |",
+            "| {} | {:.2} | {} | {:.2} | {:.2} | {:.1} | {} | {:.1} | {} | {:.1} | {} |",
             run.name,
             c.early_velocity,
-            c.dysmetria,
+            c.ending.show(c.dysmetria, 3),
             c.final_angle,
             100.0 * c.feedback_share,
             c.peak_muscle_force,
+            rise(0),
             c.peak_contact_force,
-            c.peak_constraint_force
+            rise(1),
+            c.peak_constraint_force,
+            rise(2)
         );
     }
     s
@@ -106,33 +167,55 @@ pub fn summary_terminal(r: &Report) -> String {
     );
     for run in &r.runs {
         let c = &run.criteria;
+        let d = match c.ending {
+            Ending::Corrected => format!("{:.3}", c.dysmetria),
+            Ending::Pulse => "–".into(),
+            Ending::Runaway(..) => "runaway".into(),
+            Ending::NoCorrection => "none".into(),
+        };
         let _ = writeln!(
             s,
-            "{:<w$} {:>9.2} {:>9.3} {:>8.2} {:>7.2}",
+            "{:<w$} {:>9.2} {:>9} {:>8.2} {:>7.2}",
             run.name,
             c.early_velocity,
-            c.dysmetria,
+            d,
             c.final_angle,
             100.0 * c.feedback_share
         );
     }
     s.push_str(
         "v0: early velocity, 155 ms after the elbow first exceeds 10 °/s; d: dysmetria, the angle at\n\
-         the first correction minus the angle at 1 s, positive = overshoot; end: the angle at the end of\n\
-         the run; fb: the largest share of the reflex in the elbow muscles' stimulation. NaN: not found\n\
-         (no 10 °/s, or no correction point).\n\n",
+         the first correction minus the angle at 1 s, positive = overshoot (–: a pulse run, judged by\n\
+         its velocity quotient; runaway: no correction, still moving at the end); end: the angle at\n\
+         the end of the run; fb: the largest share of the reflex in the elbow muscles' stimulation.\n\n",
     );
+    if !r.structure.is_empty() {
+        let broken = structure::failures(&r.structure);
+        if broken.is_empty() {
+            let _ = writeln!(
+                s,
+                "structure of the open loops (paper Fig. 3): all {} checks met\n",
+                r.structure.len()
+            );
+        } else {
+            let _ = writeln!(
+                s,
+                "structure of the open loops BROKEN (not the paper's controller):\n  {}\n",
+                broken.join("\n  ")
+            );
+        }
+    }
     for f in &r.findings {
         let _ = writeln!(
             s,
-            "[{}] {}\n      {}",
-            if f.holds { "holds" } else { "FAILS" },
+            "[{}] {}\n      {}\n      {}",
+            f.class(),
             f.name,
-            f.detail
+            f.detail,
+            f.margin_text()
         );
     }
-    let n_ok = r.findings.iter().filter(|f| f.holds).count();
-    let _ = writeln!(s, "\n{n_ok} of {} findings hold.", r.findings.len());
+    let _ = writeln!(s, "\n{}", tally_line(r));
     s
 }
 

@@ -14,29 +14,64 @@
 //! - Velocity quotient (eq. 6): θ̇(t_p) / θ̇(t_p + Δt), t_p the perturbation onset.
 //! - Feedback share: the largest, over time, of Σ_i |u_closed,i| / Σ_i (u_open,i + |u_closed,i|)
 //!   over the four elbow muscles [–] (our reading of "relative contribution of the feedback").
+//! - Dysmetria is not defined for the torque-pulse runs (the paper judges them by velocity
+//!   quotients): a pulse moves the first correction to the pulse itself, so the number would
+//!   measure the pulse, not the movement's end. A run that never comes to a correction and
+//!   is still moving at its end is a runaway, reported with its final angle and velocity.
 //! - Peak forces: the elbow flexor's F_MTU and its contact force at ellipse 1, and the elbow
-//!   constraint force [N].
+//!   constraint force, over the movement (from its onset at 0.1 s to the end of the run; the
+//!   hold before the onset is the same in every run) [N].
 
 use crate::master::trace::Trace;
+
+/// Why a run's dysmetria is what it is.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Ending {
+    /// A first correction was found: the dysmetria is defined.
+    #[default]
+    Corrected,
+    /// A torque-pulse run: dysmetria not defined (velocity quotients instead).
+    Pulse,
+    /// No correction, still moving at the end of the run: angle [°] and velocity [°/s]
+    /// there.
+    Runaway(f64, f64),
+    /// No correction found, but at rest at the end (the speed never left the band after its
+    /// peak).
+    NoCorrection,
+}
+
+impl Ending {
+    /// The dysmetria as a table shows it: the number, or why there is none.
+    pub fn show(&self, dysmetria: f64, digits: usize) -> String {
+        match self {
+            Self::Corrected => format!("{dysmetria:.digits$}"),
+            Self::Pulse => "– (pulse)".into(),
+            Self::Runaway(a, v) => format!("runaway ({a:.1}° at the end, {v:+.0} °/s)"),
+            Self::NoCorrection => "no correction".into(),
+        }
+    }
+}
 
 /// The criteria of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Criteria {
     /// Early velocity [°/s] (NaN if the movement never reaches 10 °/s).
     pub early_velocity: f64,
-    /// Dysmetria [°] (NaN if no correction point is found).
+    /// Dysmetria [°] (NaN if not defined: see [`Criteria::ending`]).
     pub dysmetria: f64,
+    /// Whether the dysmetria is defined, and why not.
+    pub ending: Ending,
     /// Time of first correction [s].
     pub correction_time: f64,
     /// Final angle at the end of the run [°].
     pub final_angle: f64,
     /// Peak feedback share of the stimulation [–].
     pub feedback_share: f64,
-    /// Peak elbow-flexor MTU force [N].
+    /// Peak elbow-flexor MTU force over the movement [N].
     pub peak_muscle_force: f64,
-    /// Peak elbow-flexor contact force at ellipse 1 [N].
+    /// Peak elbow-flexor contact force at ellipse 1 over the movement [N].
     pub peak_contact_force: f64,
-    /// Peak elbow constraint force [N].
+    /// Peak elbow constraint force over the movement [N].
     pub peak_constraint_force: f64,
 }
 
@@ -162,20 +197,43 @@ pub fn feedback_share(t: &Trace) -> f64 {
     best
 }
 
+/// The largest |value| of a column from the movement's onset on.
 fn peak(t: &Trace, name: &str) -> f64 {
-    col(t, name).iter().fold(0.0f64, |m, x| m.max(x.abs()))
+    col(t, name)
+        .iter()
+        .zip(&t.time)
+        .filter(|(_, x)| **x >= crate::control::triphasic::ONSET)
+        .fold(0.0f64, |m, (v, _)| m.max(v.abs()))
 }
 
-/// All criteria of a run in direction `sign`.
-pub fn evaluate(t: &Trace, sign: f64) -> Criteria {
-    let (d, tc) = dysmetria(t, sign);
+/// All criteria of a run in direction `sign`; `pulse` is true for a torque-pulse run (its
+/// dysmetria is not defined).
+pub fn evaluate(t: &Trace, sign: f64, pulse: bool) -> Criteria {
+    let (mut d, mut tc) = dysmetria(t, sign);
+    let th = col(t, "elbow.angle");
+    let v = col(t, "elbow.velocity");
+    let ending = if pulse {
+        (d, tc) = (f64::NAN, f64::NAN);
+        Ending::Pulse
+    } else if d.is_nan() {
+        let end_v = v.last().copied().unwrap_or(f64::NAN);
+        if end_v.abs() > 2f64.to_radians() {
+            Ending::Runaway(
+                th.last().copied().unwrap_or(f64::NAN).to_degrees(),
+                end_v.to_degrees(),
+            )
+        } else {
+            Ending::NoCorrection
+        }
+    } else {
+        Ending::Corrected
+    };
     Criteria {
         early_velocity: early_velocity(t),
         dysmetria: d,
+        ending,
         correction_time: tc,
-        final_angle: col(t, "elbow.angle")
-            .last()
-            .map_or(f64::NAN, |x| x.to_degrees()),
+        final_angle: th.last().map_or(f64::NAN, |x| x.to_degrees()),
         feedback_share: feedback_share(t),
         peak_muscle_force: peak(t, "Elbow_flexor.F_MTU"),
         peak_contact_force: peak(t, "Elbow_flexor.ellipse1.contact_force"),
@@ -266,6 +324,63 @@ mod tests {
             .abs()
                 < 1e-12
         );
+    }
+
+    #[test]
+    fn a_runaway_and_a_pulse_run_say_why_they_have_no_dysmetria() {
+        // a movement that accelerates on and on: no correction, still moving at 1 s
+        let mut t = Trace::new(
+            "runaway",
+            vec![
+                "elbow.angle".into(),
+                "elbow.velocity".into(),
+                "elbow.acceleration".into(),
+            ],
+        );
+        for k in 0..=1000 {
+            let x = k as f64 * 1e-3;
+            let a = 20.0;
+            t.push(x, &[1.0 + 0.5 * a * x * x, a * x, a]);
+        }
+        let c = evaluate(&t, 1.0, false);
+        assert!(c.dysmetria.is_nan());
+        match c.ending {
+            Ending::Runaway(angle, v) => {
+                assert!((angle - 11.0f64.to_degrees()).abs() < 1e-9, "{angle}");
+                assert!((v - 20.0f64.to_degrees()).abs() < 1e-9, "{v}");
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(c
+            .ending
+            .show(c.dysmetria, 3)
+            .starts_with("runaway (630.3° at the end"));
+        // a settled movement with a pulse: defined, but not reported
+        let p = evaluate(&synthetic(3.0), 1.0, true);
+        assert_eq!(p.ending, Ending::Pulse);
+        assert!(p.dysmetria.is_nan() && p.correction_time.is_nan());
+        assert_eq!(
+            evaluate(&synthetic(3.0), 1.0, false).ending,
+            Ending::Corrected
+        );
+    }
+
+    #[test]
+    fn peaks_are_taken_over_the_movement_not_the_hold_before_it() {
+        let mut t = Trace::new("p", vec!["Elbow_flexor.F_MTU".into()]);
+        for k in 0..=1000 {
+            let x = k as f64 * 1e-3;
+            // a holding force of 200 N before the onset, then 150 N with a 180 N bump
+            let f = if x < 0.1 {
+                200.0
+            } else if (0.3..0.31).contains(&x) {
+                180.0
+            } else {
+                150.0
+            };
+            t.push(x, &[f]);
+        }
+        assert_eq!(evaluate(&t, 1.0, false).peak_muscle_force, 180.0);
     }
 
     #[test]

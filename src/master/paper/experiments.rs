@@ -13,47 +13,10 @@ use crate::master::cosim::{
 use crate::master::fmu::importer::Fmu;
 use crate::master::paper::control_setting::{ControlParams, Movement};
 use crate::master::paper::criteria::{self, Criteria};
+use crate::master::paper::findings::{self as fd, Finding, Margin};
+use crate::master::paper::structure::{self, StructureCheck};
 use crate::master::trace::Trace;
 use std::sync::Arc;
-
-/// One finding of spec §8.1, checked on the runs.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Finding {
-    /// What the paper reports.
-    pub name: String,
-    /// Whether it holds here.
-    pub holds: bool,
-    /// The numbers behind the verdict.
-    pub detail: String,
-    /// By how much it holds (> 0) or fails (≤ 0), on a scale where 1 is a clear margin
-    /// (each finding says its scale); clipped to [−1, 1], −1 where undefined (NaN).
-    pub margin: f64,
-}
-
-impl Finding {
-    fn new(name: String, holds: bool, detail: String, margin: f64) -> Self {
-        let margin = if margin.is_nan() {
-            -1.0
-        } else {
-            margin.clamp(-1.0, 1.0)
-        };
-        Self {
-            name,
-            holds,
-            detail,
-            margin,
-        }
-    }
-}
-
-/// The smaller of two margins (NaN-propagating: a NaN makes the finding undefined).
-fn both(a: f64, b: f64) -> f64 {
-    if a.is_nan() || b.is_nan() {
-        f64::NAN
-    } else {
-        a.min(b)
-    }
-}
 
 /// One run with its criteria.
 #[derive(Debug, Clone)]
@@ -66,6 +29,12 @@ pub struct Run {
     pub trace: Trace,
     /// Criteria.
     pub criteria: Criteria,
+    /// Its reference run (the unperturbed run it is compared with), if it has one.
+    pub reference: Option<String>,
+    /// The largest rise of (flexor F_MTU, its contact force at ellipse 1, the elbow
+    /// constraint force) over the reference run at the same times [N]; zeros for a
+    /// reference itself.
+    pub force_rise: [f64; 3],
 }
 
 /// Everything `reproduce` computes.
@@ -81,6 +50,8 @@ pub struct Report {
     pub quotients: Vec<(String, String, f64, f64)>,
     /// Findings of spec §8.1.
     pub findings: Vec<Finding>,
+    /// The structure checks of every open loop used ([`structure`]).
+    pub structure: Vec<StructureCheck>,
 }
 
 impl Report {
@@ -127,24 +98,37 @@ impl Ctx<'_> {
         }
     }
 
+    /// Runs `spec`, computes its criteria (direction `sign`) and its force rise over the
+    /// recorded run named `reference`, and keeps it in the report.
     fn record(
         &self,
         report: &mut Report,
         spec: &RunSpec,
         description: &str,
         sign: f64,
+        reference: Option<&str>,
     ) -> Result<RunResult, MasterError> {
         let r = cosim::run(self.fmu, spec)
             .map_err(|e| MasterError::Run(spec.name.clone(), Box::new(e)))?;
-        let c = criteria::evaluate(&r.trace, sign);
+        let c = criteria::evaluate(&r.trace, sign, spec.impulse.is_some());
+        let force_rise = reference
+            .and_then(|n| report.run(n))
+            .map_or([0.0; 3], |b| force_rise(&r.trace, &b.trace));
         report.runs.push(Run {
             name: spec.name.clone(),
             description: description.into(),
             trace: r.trace.clone(),
             criteria: c,
+            reference: reference.map(str::to_owned),
+            force_rise,
         });
         Ok(r)
     }
+}
+
+/// The structure checks of a movement's open loop.
+fn checks(name: &str, m: &Movement, open: &Triphasic) -> Vec<StructureCheck> {
+    structure::check(name, open, m.u_des, m.u_des_dec)
 }
 
 /// Runs `which` ("reference", "static", "dynamic" or "all"); `progress` gets each run's name.
@@ -173,7 +157,11 @@ pub fn reproduce(
         &ctx.spec("reference", &p.flexion, open),
         "unperturbed flexion, open loop",
         sign,
+        None,
     )?;
+    report
+        .structure
+        .extend(checks("flexion", &p.flexion, &open));
     let rms = tracking_rms(&reference.trace, &plan, p.flexion.t2, p.dt).to_degrees();
     report.open_loops.push(("flexion".into(), open, rms));
     let lam = Arc::new(reference.spindle.clone());
@@ -186,6 +174,7 @@ pub fn reproduce(
         &closed_ref,
         "unperturbed flexion with the 50 ms reflex (feedback must be zero)",
         sign,
+        Some("reference"),
     )?;
     let fb_zero = cr
         .trace
@@ -194,16 +183,17 @@ pub fn reproduce(
         .enumerate()
         .filter(|(_, n)| n.starts_with("u_closed."))
         .all(|(k, _)| cr.trace.values[k].iter().all(|v| *v == 0.0));
-    // margin: 1 − RMS/1° (−1 if the feedback is not zero)
-    report.findings.push(Finding::new(
-        "unperturbed: open loop tracks minimum jerk; feedback exactly zero".into(),
-        fb_zero && rms <= 1.0,
-        format!(
-            "RMS to minimum jerk {rms:.2}° (goal ≤ 1°); feedback {}",
-            if fb_zero { "exactly zero" } else { "NOT zero" }
-        ),
-        if fb_zero { 1.0 - rms } else { -1.0 },
-    ));
+    report.findings.push(
+        Finding::new(
+            "unperturbed: open loop tracks minimum jerk; feedback exactly zero",
+            format!(
+                "RMS to minimum jerk {rms:.2}° (goal ≤ 1°); feedback {}",
+                if fb_zero { "exactly zero" } else { "NOT zero" }
+            ),
+            vec![Margin::new("1° − RMS", 1.0 - rms, "°", fd::TRACKING)],
+        )
+        .with_condition(fb_zero, "feedback exactly zero"),
+    );
     if which == "static" || which == "all" {
         run_static(&ctx, &mut report, open, &lam, &reference, sign, progress)?;
     }
@@ -230,7 +220,7 @@ fn run_static(
     progress: &mut dyn FnMut(&str),
 ) -> Result<(), MasterError> {
     let p = ctx.p;
-    let base = criteria::evaluate(&reference.trace, sign);
+    let base = criteria::evaluate(&reference.trace, sign, false);
     // torque-driven reference: the recorded net muscle torque, muscles off
     let drive = |fb: Option<JointPd>| torque_drive(reference, fb);
     let pd = ctx.joint_pd();
@@ -243,8 +233,9 @@ fn run_static(
         &torque_base,
         "torque-driven model, unperturbed, driven by the reference muscle torque",
         sign,
+        Some("reference"),
     )?;
-    let tb_c = criteria::evaluate(&tb.trace, sign);
+    let tb_c = criteria::evaluate(&tb.trace, sign, false);
     for (case, value) in STATIC_CASES.iter().zip(p.static_perturbations) {
         let variants: [(&str, Option<f64>, bool, bool); 5] = [
             ("closed_50ms", Some(p.reflex.long_delay), false, false),
@@ -269,8 +260,19 @@ fn run_static(
                 s.open_loop = None;
                 s.torque_drive = Some(drive(fb.then_some(pd)));
             }
-            let r = ctx.record(report, &s, &format!("{case} ({value}), {variant}"), sign)?;
-            let c = criteria::evaluate(&r.trace, sign);
+            let own = if torque {
+                "torque_reference"
+            } else {
+                "reference"
+            };
+            let r = ctx.record(
+                report,
+                &s,
+                &format!("{case} ({value}), {variant}"),
+                sign,
+                Some(own),
+            )?;
+            let c = criteria::evaluate(&r.trace, sign, false);
             let b = if torque { &tb_c } else { &base };
             report.static_deltas.push((
                 (*case).into(),
@@ -304,30 +306,36 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
         ("damping_plus", -1.0, -1.0),
         ("damping_minus", 1.0, 1.0),
     ];
+    let word = |s: f64| if s > 0.0 { "↑" } else { "↓" };
     for (case, sv, sd) in expect {
         let (dv, dd) = get(case, "closed_50ms");
-        let holds = dv * sv > 0.0 && dd * sd > 0.0;
-        let word = |s: f64| if s > 0.0 { "↑" } else { "↓" };
-        // margin: the smaller of Δv0 along its sign / 2 °/s and Δd along its sign / 0.5°
         f.push(Finding::new(
             format!(
                 "{case}: early velocity {} and dysmetria {} (closed loop 50 ms)",
                 word(sv),
                 word(sd)
             ),
-            holds,
             format!("Δv0 = {dv:+.2} °/s, Δd = {dd:+.2}°"),
-            both(dv * sv / 2.0, dd * sd / 0.5),
+            vec![
+                Margin::new(
+                    format!("Δv0 along {}", word(sv)),
+                    dv * sv,
+                    "°/s",
+                    fd::VELOCITY,
+                ),
+                Margin::new(format!("Δd along {}", word(sd)), dd * sd, "°", fd::ANGLE),
+            ],
         ));
     }
     let (_, d_open) = get("inertia_plus", "open");
     let (_, d_torque) = get("inertia_plus", "torque_open");
-    // margin: the smaller of Δd open / 0.5° and −Δd torque / 0.5°
     f.push(Finding::new(
-        "inertia_plus overshoots with the open-loop muscle model, undershoots with the open-loop torque model".into(),
-        d_open > 0.0 && d_torque < 0.0,
+        "inertia_plus overshoots with the open-loop muscle model, undershoots with the open-loop torque model",
         format!("Δd open loop {d_open:+.2}°, torque model {d_torque:+.2}°"),
-        both(d_open / 0.5, -d_torque / 0.5),
+        vec![
+            Margin::new("Δd muscle model", d_open, "°", fd::ANGLE),
+            Margin::new("−Δd torque model", -d_torque, "°", fd::ANGLE),
+        ],
     ));
     let target = p.flexion.end_deg;
     let miss: Vec<f64> = STATIC_CASES
@@ -339,37 +347,48 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
         })
         .collect();
     let miss_min = miss.iter().copied().fold(f64::INFINITY, f64::min);
-    // margin: (smallest miss − 1°) / 1°
     f.push(Finding::new(
-        "torque-driven model without feedback misses the target".into(),
-        miss_min > 1.0,
+        "torque-driven model without feedback misses the target",
         format!("smallest final error of the four cases {miss_min:.2}° (> 1° counts as missed)"),
-        miss_min - 1.0,
+        vec![Margin::new(
+            "smallest miss − 1°",
+            miss_min - 1.0,
+            "°",
+            fd::ANGLE,
+        )],
     ));
-    let osc = STATIC_CASES
+    let mut swings: Vec<f64> = STATIC_CASES
         .iter()
-        .filter(|c| {
+        .map(|c| {
             report
                 .run(&format!("static_{c}_torque_feedback"))
-                .is_some_and(|r| {
-                    crossings(
+                .map_or(f64::NAN, |r| {
+                    swing(
                         &r.trace,
                         target.to_radians(),
-                        crate::control::triphasic::ONSET,
-                    ) >= 2
+                        (p.flexion.end_deg - p.flexion.start_deg).signum(),
+                    )
+                    .to_degrees()
                 })
         })
-        .count();
+        .collect();
+    swings.sort_by(|a, b| b.total_cmp(a));
     // Our reading of "tend to oscillate around the final positions" (paper §4.2.3) in a
-    // 1 s run: the angle crosses the target at least twice (over and back) after the
-    // movement starts, in at least two of the four cases. margin: (cases − 1.5) / 2.5
+    // 1 s run: the angle goes past the target and comes back beyond it on the other side,
+    // in at least two of the four cases; the margin is the second-largest swing (the
+    // smaller of the overshoot and the swing back) over the four cases.
+    let second = swings.get(1).copied().unwrap_or(f64::NAN);
     f.push(Finding::new(
-        "torque-driven model with 100 ms feedback oscillates around the target".into(),
-        osc >= 2,
+        "torque-driven model with 100 ms feedback oscillates around the target",
         format!(
-            "{osc} of 4 cases cross the target at least twice (over and back) during the movement"
+            "swings past the target and back, per case: {}",
+            swings
+                .iter()
+                .map(|x| format!("{x:.2}°"))
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
-        (osc as f64 - 1.5) / 2.5,
+        vec![Margin::new("second-largest swing", second, "°", fd::ANGLE)],
     ));
     let share = |v: &str| {
         STATIC_CASES
@@ -389,24 +408,24 @@ fn static_findings(report: &mut Report, p: &ControlParams) {
     f.push(forces_finding(
         report,
         "static_inertia_plus_closed_50ms",
-        "reference",
         "inertia_plus",
     ));
     report.findings.extend(f);
 }
 
 /// The paper's bound on the feedback share: below 34 % (50 ms) and 16 % (25 ms).
-/// Margin: the smaller of the relative distances to the two bounds.
 fn share_finding(kind: &str, s50: f64, s25: f64) -> Finding {
     Finding::new(
         format!("{kind}: feedback share below 34 % (50 ms) and 16 % (25 ms)"),
-        s50 < 0.34 && s25 < 0.16,
         format!(
             "peak share {:.1} % (50 ms), {:.1} % (25 ms)",
             100.0 * s50,
             100.0 * s25
         ),
-        both((0.34 - s50) / 0.34, (0.16 - s25) / 0.16),
+        vec![
+            Margin::new("34 % − share (50 ms)", 34.0 - 100.0 * s50, "%", fd::SHARE),
+            Margin::new("16 % − share (25 ms)", 16.0 - 100.0 * s25, "%", fd::SHARE),
+        ],
     )
 }
 
@@ -422,7 +441,7 @@ fn torque_drive(r: &RunResult, feedback: Option<JointPd>) -> Arc<TorqueDrive> {
 
 /// The largest rise of each force over the reference run, at the reference's times [N]:
 /// (elbow-flexor F_MTU, its contact force at ellipse 1, the elbow constraint force).
-fn force_rise(run: &Trace, reference: &Trace) -> [f64; 3] {
+pub fn force_rise(run: &Trace, reference: &Trace) -> [f64; 3] {
     let cols = [
         "Elbow_flexor.F_MTU",
         "Elbow_flexor.ellipse1.contact_force",
@@ -439,39 +458,38 @@ fn force_rise(run: &Trace, reference: &Trace) -> [f64; 3] {
     })
 }
 
-/// The Fig. 9 finding: the perturbed run raises all three forces above the reference.
-fn forces_finding(report: &Report, run: &str, reference: &str, what: &str) -> Finding {
-    let rise = match (report.run(run), report.run(reference)) {
-        (Some(a), Some(b)) => force_rise(&a.trace, &b.trace),
-        _ => [f64::NAN; 3],
-    };
-    // margin: the smallest rise / 10 N
+/// The Fig. 9 finding: the perturbed run raises all three forces above its reference.
+fn forces_finding(report: &Report, run: &str, what: &str) -> Finding {
+    let rise = report.run(run).map_or([f64::NAN; 3], |r| r.force_rise);
     Finding::new(
         format!("{what} raises muscle, contact and joint constraint forces (Fig. 9)"),
-        rise.iter().all(|r| *r > 0.0),
         format!("largest rise over the reference: F_MTU {:+.1} N, contact {:+.1} N, constraint {:+.1} N", rise[0], rise[1], rise[2]),
-        both(both(rise[0], rise[1]), rise[2]) / 10.0,
+        vec![
+            Margin::new("F_MTU rise", rise[0], "N", fd::FORCE),
+            Margin::new("contact rise", rise[1], "N", fd::FORCE),
+            Margin::new("constraint rise", rise[2], "N", fd::FORCE),
+        ],
     )
 }
 
-/// Number of sign changes of (θ − target) after `t_from`.
-fn crossings(t: &Trace, target: f64, t_from: f64) -> usize {
+/// The swing of a movement in direction `sign` around `target` [rad]: the largest
+/// min(overshoot beyond the target, return beyond it on the other side afterwards); 0 when
+/// the angle never goes past and back.
+pub fn swing(t: &Trace, target: f64, sign: f64) -> f64 {
     let th = t.column("elbow.angle").unwrap_or(&[]);
-    let mut last = 0.0f64;
-    let mut n = 0;
+    let mut over = 0.0f64;
+    let mut best = 0.0f64;
     for (k, &x) in t.time.iter().enumerate() {
-        if x < t_from {
+        if x < crate::control::triphasic::ONSET {
             continue;
         }
-        let e = th[k] - target;
-        if e != 0.0 {
-            if last != 0.0 && e.signum() != last.signum() {
-                n += 1;
-            }
-            last = e;
+        let e = (th[k] - target) * sign;
+        over = over.max(e);
+        if e < 0.0 && over > 0.0 {
+            best = best.max(over.min(-e));
         }
     }
-    n
+    best
 }
 
 /// The time [s] at which the reference run of `m` has done `fraction` of the movement,
@@ -521,7 +539,11 @@ fn run_dynamic(
                 m.constant_torque
             ),
             sign,
+            None,
         )?;
+        report
+            .structure
+            .extend(checks(&format!("{mv_name}_dynamic"), m, &open));
         report.open_loops.push((
             format!("{mv_name}_dynamic"),
             open,
@@ -558,7 +580,15 @@ fn run_dynamic(
                     s.open_loop = None;
                     s.torque_drive = Some(drive(fb));
                 }
-                let run = ctx.record(report, &s, &format!("{mv_name}, pulse {torque:+} N m {dir} the movement at {onset:.3} s, {variant}"), sign)?;
+                let own = torque_model.is_none().then_some(name.as_str());
+                let own = own.map(|_| format!("dynamic_{mv_name}_reference"));
+                let run = ctx.record(
+                    report,
+                    &s,
+                    &format!("{mv_name}, pulse {torque:+} N m {dir} the movement at {onset:.3} s, {variant}"),
+                    sign,
+                    own.as_deref(),
+                )?;
                 let q1 = criteria::velocity_quotient(&run.trace, onset, 0.0375);
                 let q2 = criteria::velocity_quotient(&run.trace, onset, 0.1);
                 let reversed = run
@@ -584,41 +614,38 @@ fn run_dynamic(
     let mut f = Vec::new();
     for (case, variant, q, reversed, _) in rows.iter().filter(|r| r.1 == "closed_50ms") {
         let with = case.ends_with("with");
-        let holds = if with {
-            *q < 1.0
+        let name = format!(
+            "{case}: the pulse {} the velocity after 37.5 ms ({variant}){}",
+            if with { "raises" } else { "lowers" },
+            if with {
+                ""
+            } else {
+                " without reversing the movement"
+            }
+        );
+        let detail = format!(
+            "quotient {q:.2} (paper: ≈ {}){}",
+            if with { "0.5" } else { "2" },
+            if *reversed {
+                "; the movement reverses"
+            } else {
+                ""
+            }
+        );
+        f.push(if with {
+            Finding::new(
+                name,
+                detail,
+                vec![Margin::new("1 − q", 1.0 - q, "–", fd::QUOTIENT)],
+            )
         } else {
-            *q > 1.0 && !reversed
-        };
-        // margin: with: (1 − q)/0.5; against: (q − 1)/1, −1 if the movement reverses
-        let margin = if with {
-            (1.0 - q) / 0.5
-        } else if *reversed {
-            -1.0
-        } else {
-            q - 1.0
-        };
-        f.push(Finding::new(
-            format!(
-                "{case}: the pulse {} the velocity after 37.5 ms ({variant}){}",
-                if with { "raises" } else { "lowers" },
-                if with {
-                    ""
-                } else {
-                    " without reversing the movement"
-                }
-            ),
-            holds,
-            format!(
-                "quotient {q:.2} (paper: ≈ {}){}",
-                if with { "0.5" } else { "2" },
-                if *reversed {
-                    "; the movement reverses"
-                } else {
-                    ""
-                }
-            ),
-            margin,
-        ));
+            Finding::new(
+                name,
+                detail,
+                vec![Margin::new("q − 1", q - 1.0, "–", fd::QUOTIENT)],
+            )
+            .with_condition(!reversed, "movement not reversed")
+        });
     }
     let share = |v: &str| {
         rows.iter()
@@ -634,7 +661,6 @@ fn run_dynamic(
     f.push(forces_finding(
         report,
         "dynamic_flexion_against_closed_50ms",
-        "dynamic_flexion_reference",
         "flexion with a pulse against the movement",
     ));
     report.findings.extend(f);

@@ -5,4 +5,6 @@
 pub mod control_setting;
 pub mod criteria;
 pub mod experiments;
+pub mod findings;
+pub mod structure;
 pub mod targets;
