@@ -667,9 +667,7 @@ fn the_stimulation_figure_marks_each_level_and_phase() {
     assert_eq!(panel.series.len(), 4);
     let flexor = &panel.series[0];
     assert!(
-        flexor.label.starts_with(
-            "Elbow_flexor (agonist): u0 0.107, u_acc 0.250, u_dec 0.083, u_final 0.168"
-        ),
+        flexor.label == "Elbow_flexor (agonist) 0.107 | 0.250 | 0.083 | 0.168",
         "{}",
         flexor.label
     );
@@ -693,6 +691,6 @@ fn the_stimulation_figure_marks_each_level_and_phase() {
     line_figure(&stem, "Figure 3", &[panel.clone(), panel], 1).unwrap();
     let (svg, png) = outputs(&stem);
     assert!(has_text(&svg, "Figure 3"));
-    assert!(svg.contains("u_acc 0.250"), "the levels are in the legend");
+    assert!(svg.contains("0.107 | 0.250 | 0.083 | 0.168"), "the levels are in the legend");
     assert!(png.height > png.width / 2, "two panels stacked");
 }

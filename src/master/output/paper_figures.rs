@@ -150,8 +150,8 @@ fn dynamic_runs(variant: &str) -> Vec<(String, String)> {
 }
 
 /// One panel of Fig. 3: each involved muscle's open-loop stimulation over [0, `end`] as a
-/// step line, its four levels (u0, the acceleration phase's, u_dec, u_final) in its legend
-/// entry, and the acceleration and braking phases shaded.
+/// step line, its four levels in its legend entry as "u0 | u_acc (agonists) or u_min
+/// (antagonists) | u_dec | u_final", and the acceleration and braking phases shaded.
 pub fn stimulation_panel(title: &str, p: &Triphasic, end: f64) -> Panel {
     let mid = 0.5 * (ONSET + p.t1);
     let acc = p.open_loop(mid);
@@ -172,10 +172,9 @@ pub fn stimulation_panel(title: &str, p: &Triphasic, end: f64) -> Panel {
         } else {
             "antagonist"
         };
-        let acc_name = if p.agonists[i] { "u_acc" } else { "u_min" };
         series.push(Series::new(
             format!(
-                "{} ({role}): u0 {:.3}, {acc_name} {:.3}, u_dec {:.3}, u_final {:.3}",
+                "{} ({role}) {:.3} | {:.3} | {:.3} | {:.3}",
                 MUSCLE_NAMES[i], levels[0], levels[1], levels[2], levels[3]
             ),
             x,
@@ -230,7 +229,7 @@ pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
             .collect();
         line_figure(
             &dir.join("fig3_stimulation"),
-            "Figure 3: triphasic open-loop stimulation of each movement",
+            "Figure 3: triphasic open-loop stimulation (legend: u0 | u_acc or u_min | u_dec | u_final)",
             &panels,
             1,
         )?;
