@@ -678,7 +678,7 @@ fn the_stimulation_figure_marks_each_level_and_phase() {
     );
     assert!(panel.series[1]
         .label
-        .contains("(antagonist): u0 0.177, u_min 0.005"));
+        .contains("(antagonist) 0.177 | 0.005 |"));
     assert_eq!(panel.series[1].y[2], 0.005);
     // the phases are shaded
     assert_eq!(panel.bands.len(), 2);
@@ -691,6 +691,9 @@ fn the_stimulation_figure_marks_each_level_and_phase() {
     line_figure(&stem, "Figure 3", &[panel.clone(), panel], 1).unwrap();
     let (svg, png) = outputs(&stem);
     assert!(has_text(&svg, "Figure 3"));
-    assert!(svg.contains("0.107 | 0.250 | 0.083 | 0.168"), "the levels are in the legend");
+    assert!(
+        svg.contains("0.107 | 0.250 | 0.083 | 0.168"),
+        "the levels are in the legend"
+    );
     assert!(png.height > png.width / 2, "two panels stacked");
 }
