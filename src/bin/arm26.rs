@@ -231,7 +231,8 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     };
     let provenance = summary::Provenance::now(&control, &params, &fmu.description.guid);
     summary::write(&rep, run.path(), &provenance)?;
-    write_figures(&rep, run.path())?;
+    let stems = write_figures(&rep, run.path())?;
+    write_page(&rep, &provenance, run.path(), &stems)?;
     let mut table = None;
     if let Some(t) = &targets {
         let text = summary::table1(&rep, t);
@@ -260,10 +261,35 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     Ok(())
 }
 
-fn write_figures(rep: &Report, dir: &Path) -> Result<(), String> {
+/// Writes the paper's figures into `dir/figures`; returns their file stems.
+fn write_figures(rep: &Report, dir: &Path) -> Result<Vec<String>, String> {
     arm26::master::output::paper_figures::write_all(rep, &dir.join("figures"))
-        .map(|_| ())
         .map_err(|e| e.to_string())
+}
+
+/// Writes `dir/index.html`, the self-contained page with the figures `stems` embedded.
+fn write_page(
+    rep: &Report,
+    provenance: &summary::Provenance,
+    dir: &Path,
+    stems: &[String],
+) -> Result<(), String> {
+    use arm26::master::output::report_html::{self, Figure};
+    let figures = stems
+        .iter()
+        .map(|stem| {
+            let path = dir.join("figures").join(format!("{stem}.png"));
+            std::fs::read(&path)
+                .map(|png| Figure {
+                    stem: stem.clone(),
+                    png,
+                })
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let path = dir.join("index.html");
+    std::fs::write(&path, report_html::page(rep, provenance, &figures))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 fn calibrate(
