@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{0f6acd3e-25f2-b51e-1bc0-81bcf28c7661}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Arm26" guid="{49ef8907-7bf0-0ca8-c3fa-c667e4a52e07}" description="Neuro-musculoskeletal arm of Stollenmaier, Ilg &amp; Haeufle (2020): 2 joints, 6 Hill-type muscles (Haeufle 2014), Hatze activation, via-ellipse paths (Hammer 2019)" generationTool="arm26 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Arm26" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="1">
@@ -142,6 +142,24 @@
     <ScalarVariable name="elbow.constraint_force" valueReference="113" description="magnitude of the joint constraint force" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
+    <ScalarVariable name="shoulder.position_x" valueReference="114" description="joint centre, world x (anterior; the shoulder is fixed)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="elbow.position_x" valueReference="115" description="joint centre, world x (anterior; the shoulder is fixed)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="shoulder.position_z" valueReference="116" description="joint centre, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="elbow.position_z" valueReference="117" description="joint centre, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="wrist.position_x" valueReference="118" description="the wrist (the forearm&apos;s distal end), world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="wrist.position_z" valueReference="119" description="the wrist, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.u_seen" valueReference="1000" description="stimulation after clamping to [0, 1] (paper eq. 1)" causality="output" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
@@ -185,6 +203,30 @@
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.moment_arm_elbow" valueReference="1014" description="moment arm about the elbow, positive = flexing" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.origin_x" valueReference="1030" description="path origin, world x (anterior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.origin_z" valueReference="1031" description="path origin, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.ellipse1.point_x" valueReference="1032" description="where the path passes via-ellipse 1, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.ellipse1.point_z" valueReference="1033" description="where the path passes via-ellipse 1, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.ellipse2.point_x" valueReference="1034" description="where the path passes via-ellipse 2, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.ellipse2.point_z" valueReference="1035" description="where the path passes via-ellipse 2, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.insertion_x" valueReference="1036" description="path insertion, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Anteversion.insertion_z" valueReference="1037" description="path insertion, world z" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.ellipse1.contact_force_x" valueReference="1015" description="muscle-bone contact force at via-ellipse 1, world x component (0 when the ellipse is inactive)" causality="output" variability="continuous">
@@ -250,6 +292,30 @@
     <ScalarVariable name="Shoulder_Retroversion.moment_arm_elbow" valueReference="1114" description="moment arm about the elbow, positive = flexing" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.origin_x" valueReference="1130" description="path origin, world x (anterior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.origin_z" valueReference="1131" description="path origin, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.ellipse1.point_x" valueReference="1132" description="where the path passes via-ellipse 1, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.ellipse1.point_z" valueReference="1133" description="where the path passes via-ellipse 1, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.ellipse2.point_x" valueReference="1134" description="where the path passes via-ellipse 2, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.ellipse2.point_z" valueReference="1135" description="where the path passes via-ellipse 2, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.insertion_x" valueReference="1136" description="path insertion, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Shoulder_Retroversion.insertion_z" valueReference="1137" description="path insertion, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
     <ScalarVariable name="Shoulder_Retroversion.ellipse1.contact_force_x" valueReference="1115" description="muscle-bone contact force at via-ellipse 1, world x component (0 when the ellipse is inactive)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
@@ -311,6 +377,30 @@
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.moment_arm_elbow" valueReference="1214" description="moment arm about the elbow, positive = flexing" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.origin_x" valueReference="1230" description="path origin, world x (anterior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.origin_z" valueReference="1231" description="path origin, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.ellipse1.point_x" valueReference="1232" description="where the path passes via-ellipse 1, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.ellipse1.point_z" valueReference="1233" description="where the path passes via-ellipse 1, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.ellipse2.point_x" valueReference="1234" description="where the path passes via-ellipse 2, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.ellipse2.point_z" valueReference="1235" description="where the path passes via-ellipse 2, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.insertion_x" valueReference="1236" description="path insertion, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_flexor.insertion_z" valueReference="1237" description="path insertion, world z" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="Elbow_flexor.ellipse1.contact_force_x" valueReference="1215" description="muscle-bone contact force at via-ellipse 1, world x component (0 when the ellipse is inactive)" causality="output" variability="continuous">
@@ -376,6 +466,30 @@
     <ScalarVariable name="Elbow_extensor.moment_arm_elbow" valueReference="1314" description="moment arm about the elbow, positive = flexing" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.origin_x" valueReference="1330" description="path origin, world x (anterior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.origin_z" valueReference="1331" description="path origin, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.ellipse1.point_x" valueReference="1332" description="where the path passes via-ellipse 1, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.ellipse1.point_z" valueReference="1333" description="where the path passes via-ellipse 1, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.ellipse2.point_x" valueReference="1334" description="where the path passes via-ellipse 2, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.ellipse2.point_z" valueReference="1335" description="where the path passes via-ellipse 2, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.insertion_x" valueReference="1336" description="path insertion, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="Elbow_extensor.insertion_z" valueReference="1337" description="path insertion, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
     <ScalarVariable name="Elbow_extensor.ellipse1.contact_force_x" valueReference="1315" description="muscle-bone contact force at via-ellipse 1, world x component (0 when the ellipse is inactive)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
@@ -439,6 +553,30 @@
     <ScalarVariable name="biart_flexor.moment_arm_elbow" valueReference="1414" description="moment arm about the elbow, positive = flexing" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
+    <ScalarVariable name="biart_flexor.origin_x" valueReference="1430" description="path origin, world x (anterior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.origin_z" valueReference="1431" description="path origin, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.ellipse1.point_x" valueReference="1432" description="where the path passes via-ellipse 1, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.ellipse1.point_z" valueReference="1433" description="where the path passes via-ellipse 1, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.ellipse2.point_x" valueReference="1434" description="where the path passes via-ellipse 2, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.ellipse2.point_z" valueReference="1435" description="where the path passes via-ellipse 2, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.insertion_x" valueReference="1436" description="path insertion, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_flexor.insertion_z" valueReference="1437" description="path insertion, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
     <ScalarVariable name="biart_flexor.ellipse1.contact_force_x" valueReference="1415" description="muscle-bone contact force at via-ellipse 1, world x component (0 when the ellipse is inactive)" causality="output" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
@@ -500,6 +638,30 @@
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.moment_arm_elbow" valueReference="1514" description="moment arm about the elbow, positive = flexing" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.origin_x" valueReference="1530" description="path origin, world x (anterior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.origin_z" valueReference="1531" description="path origin, world z (superior)" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.ellipse1.point_x" valueReference="1532" description="where the path passes via-ellipse 1, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.ellipse1.point_z" valueReference="1533" description="where the path passes via-ellipse 1, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.ellipse2.point_x" valueReference="1534" description="where the path passes via-ellipse 2, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.ellipse2.point_z" valueReference="1535" description="where the path passes via-ellipse 2, world z" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.insertion_x" valueReference="1536" description="path insertion, world x" causality="output" variability="continuous">
+      <Real unit="m" />
+    </ScalarVariable>
+    <ScalarVariable name="biart_extensor.insertion_z" valueReference="1537" description="path insertion, world z" causality="output" variability="continuous">
       <Real unit="m" />
     </ScalarVariable>
     <ScalarVariable name="biart_extensor.ellipse1.contact_force_x" valueReference="1515" description="muscle-bone contact force at via-ellipse 1, world x component (0 when the ellipse is inactive)" causality="output" variability="continuous">
@@ -1053,13 +1215,13 @@
       <Unknown index="25" dependencies="8 9 10 11 12 13" />
       <Unknown index="26" dependencies="8 9 10 11 12 13" />
       <Unknown index="27" dependencies="8 9 10 11 12 13" />
-      <Unknown index="28" dependencies="2" />
+      <Unknown index="28" dependencies="" />
       <Unknown index="29" dependencies="" />
       <Unknown index="30" dependencies="" />
       <Unknown index="31" dependencies="" />
       <Unknown index="32" dependencies="" />
       <Unknown index="33" dependencies="" />
-      <Unknown index="34" dependencies="" />
+      <Unknown index="34" dependencies="2" />
       <Unknown index="35" dependencies="" />
       <Unknown index="36" dependencies="" />
       <Unknown index="37" dependencies="" />
@@ -1074,7 +1236,7 @@
       <Unknown index="46" dependencies="" />
       <Unknown index="47" dependencies="" />
       <Unknown index="48" dependencies="" />
-      <Unknown index="49" dependencies="3" />
+      <Unknown index="49" dependencies="" />
       <Unknown index="50" dependencies="" />
       <Unknown index="51" dependencies="" />
       <Unknown index="52" dependencies="" />
@@ -1088,14 +1250,14 @@
       <Unknown index="60" dependencies="" />
       <Unknown index="61" dependencies="" />
       <Unknown index="62" dependencies="" />
-      <Unknown index="63" dependencies="" />
+      <Unknown index="63" dependencies="3" />
       <Unknown index="64" dependencies="" />
       <Unknown index="65" dependencies="" />
       <Unknown index="66" dependencies="" />
       <Unknown index="67" dependencies="" />
       <Unknown index="68" dependencies="" />
       <Unknown index="69" dependencies="" />
-      <Unknown index="70" dependencies="4" />
+      <Unknown index="70" dependencies="" />
       <Unknown index="71" dependencies="" />
       <Unknown index="72" dependencies="" />
       <Unknown index="73" dependencies="" />
@@ -1116,8 +1278,8 @@
       <Unknown index="88" dependencies="" />
       <Unknown index="89" dependencies="" />
       <Unknown index="90" dependencies="" />
-      <Unknown index="91" dependencies="5" />
-      <Unknown index="92" dependencies="" />
+      <Unknown index="91" dependencies="" />
+      <Unknown index="92" dependencies="4" />
       <Unknown index="93" dependencies="" />
       <Unknown index="94" dependencies="" />
       <Unknown index="95" dependencies="" />
@@ -1137,7 +1299,7 @@
       <Unknown index="109" dependencies="" />
       <Unknown index="110" dependencies="" />
       <Unknown index="111" dependencies="" />
-      <Unknown index="112" dependencies="6" />
+      <Unknown index="112" dependencies="" />
       <Unknown index="113" dependencies="" />
       <Unknown index="114" dependencies="" />
       <Unknown index="115" dependencies="" />
@@ -1146,7 +1308,7 @@
       <Unknown index="118" dependencies="" />
       <Unknown index="119" dependencies="" />
       <Unknown index="120" dependencies="" />
-      <Unknown index="121" dependencies="" />
+      <Unknown index="121" dependencies="5" />
       <Unknown index="122" dependencies="" />
       <Unknown index="123" dependencies="" />
       <Unknown index="124" dependencies="" />
@@ -1158,7 +1320,7 @@
       <Unknown index="130" dependencies="" />
       <Unknown index="131" dependencies="" />
       <Unknown index="132" dependencies="" />
-      <Unknown index="133" dependencies="7" />
+      <Unknown index="133" dependencies="" />
       <Unknown index="134" dependencies="" />
       <Unknown index="135" dependencies="" />
       <Unknown index="136" dependencies="" />
@@ -1175,152 +1337,260 @@
       <Unknown index="147" dependencies="" />
       <Unknown index="148" dependencies="" />
       <Unknown index="149" dependencies="" />
-      <Unknown index="150" dependencies="" />
+      <Unknown index="150" dependencies="6" />
       <Unknown index="151" dependencies="" />
       <Unknown index="152" dependencies="" />
       <Unknown index="153" dependencies="" />
+      <Unknown index="154" dependencies="" />
+      <Unknown index="155" dependencies="" />
+      <Unknown index="156" dependencies="" />
+      <Unknown index="157" dependencies="" />
+      <Unknown index="158" dependencies="" />
+      <Unknown index="159" dependencies="" />
+      <Unknown index="160" dependencies="" />
+      <Unknown index="161" dependencies="" />
+      <Unknown index="162" dependencies="" />
+      <Unknown index="163" dependencies="" />
+      <Unknown index="164" dependencies="" />
+      <Unknown index="165" dependencies="" />
+      <Unknown index="166" dependencies="" />
+      <Unknown index="167" dependencies="" />
+      <Unknown index="168" dependencies="" />
+      <Unknown index="169" dependencies="" />
+      <Unknown index="170" dependencies="" />
+      <Unknown index="171" dependencies="" />
+      <Unknown index="172" dependencies="" />
+      <Unknown index="173" dependencies="" />
+      <Unknown index="174" dependencies="" />
+      <Unknown index="175" dependencies="" />
+      <Unknown index="176" dependencies="" />
+      <Unknown index="177" dependencies="" />
+      <Unknown index="178" dependencies="" />
+      <Unknown index="179" dependencies="7" />
+      <Unknown index="180" dependencies="" />
+      <Unknown index="181" dependencies="" />
+      <Unknown index="182" dependencies="" />
+      <Unknown index="183" dependencies="" />
+      <Unknown index="184" dependencies="" />
+      <Unknown index="185" dependencies="" />
+      <Unknown index="186" dependencies="" />
+      <Unknown index="187" dependencies="" />
+      <Unknown index="188" dependencies="" />
+      <Unknown index="189" dependencies="" />
+      <Unknown index="190" dependencies="" />
+      <Unknown index="191" dependencies="" />
+      <Unknown index="192" dependencies="" />
+      <Unknown index="193" dependencies="" />
+      <Unknown index="194" dependencies="" />
+      <Unknown index="195" dependencies="" />
+      <Unknown index="196" dependencies="" />
+      <Unknown index="197" dependencies="" />
+      <Unknown index="198" dependencies="" />
+      <Unknown index="199" dependencies="" />
+      <Unknown index="200" dependencies="" />
+      <Unknown index="201" dependencies="" />
+      <Unknown index="202" dependencies="" />
+      <Unknown index="203" dependencies="" />
+      <Unknown index="204" dependencies="" />
+      <Unknown index="205" dependencies="" />
+      <Unknown index="206" dependencies="" />
+      <Unknown index="207" dependencies="" />
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="14" dependencies="154 157 160" />
-      <Unknown index="15" dependencies="161" />
-      <Unknown index="16" dependencies="154 162" />
-      <Unknown index="17" dependencies="163" />
-      <Unknown index="18" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="20" dependencies="2 3 6 7 154 156 157 160 161 162 163 169 170 173 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="21" dependencies="4 5 6 7 154 156 157 160 161 162 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 154 155 156 157 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="28" dependencies="2" />
-      <Unknown index="29" dependencies="2" />
-      <Unknown index="30" dependencies="2 154 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
-      <Unknown index="31" dependencies="2 154 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
-      <Unknown index="32" dependencies="2 154 156 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="33" dependencies="154 157 160 169" />
-      <Unknown index="34" dependencies="154 160 162 169" />
-      <Unknown index="35" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="36" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="37" dependencies="2 154 156 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
-      <Unknown index="38" dependencies="2 154 156 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
-      <Unknown index="39" dependencies="2 154 156 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="40" dependencies="2 154 157 160 169 176 177 178 179 180 181 186 187 188 189 190 191 192 196 197 198 199 200" />
-      <Unknown index="41" dependencies="154 157 160 169" />
-      <Unknown index="42" dependencies="" />
-      <Unknown index="43" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="44" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="45" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="46" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="47" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="48" dependencies="2 154 156 157 160 162 169 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 196 197 198 199 200" />
-      <Unknown index="49" dependencies="3" />
-      <Unknown index="50" dependencies="3" />
-      <Unknown index="51" dependencies="3 154 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
-      <Unknown index="52" dependencies="3 154 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
-      <Unknown index="53" dependencies="3 154 156 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="54" dependencies="154 157 160 169" />
-      <Unknown index="55" dependencies="154 160 162 169" />
-      <Unknown index="56" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="57" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="58" dependencies="3 154 156 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
-      <Unknown index="59" dependencies="3 154 156 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
-      <Unknown index="60" dependencies="3 154 156 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="61" dependencies="3 154 157 160 169 201 202 203 204 205 206 211 212 213 214 215 216 217 221 222 223 224 225" />
-      <Unknown index="62" dependencies="154 157 160 169" />
-      <Unknown index="63" dependencies="" />
-      <Unknown index="64" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="65" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="66" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="67" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="68" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="69" dependencies="3 154 156 157 160 162 169 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 221 222 223 224 225" />
-      <Unknown index="70" dependencies="4" />
-      <Unknown index="71" dependencies="4" />
-      <Unknown index="72" dependencies="4 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
-      <Unknown index="73" dependencies="4 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
-      <Unknown index="74" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="75" dependencies="161 169 170 173" />
-      <Unknown index="76" dependencies="161 163 169 170 173" />
-      <Unknown index="77" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="78" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="79" dependencies="4 156 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
-      <Unknown index="80" dependencies="4 156 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
-      <Unknown index="81" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="82" dependencies="4 161 169 170 173 226 227 228 229 230 231 236 237 238 239 240 241 242 246 247 248 249 250" />
-      <Unknown index="83" dependencies="" />
-      <Unknown index="84" dependencies="161 169 170 173" />
-      <Unknown index="85" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="86" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="87" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="88" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="89" dependencies="4 154 156 157 160 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="90" dependencies="4 156 161 163 169 170 173 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 246 247 248 249 250" />
-      <Unknown index="91" dependencies="5" />
-      <Unknown index="92" dependencies="5" />
-      <Unknown index="93" dependencies="5 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
-      <Unknown index="94" dependencies="5 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
-      <Unknown index="95" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="96" dependencies="161 169 170 173" />
-      <Unknown index="97" dependencies="161 163 169 170 173" />
-      <Unknown index="98" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="99" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="100" dependencies="5 156 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
-      <Unknown index="101" dependencies="5 156 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
-      <Unknown index="102" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="103" dependencies="5 161 169 170 173 251 252 253 254 255 256 261 262 263 264 265 266 267 271 272 273 274 275" />
-      <Unknown index="104" dependencies="" />
-      <Unknown index="105" dependencies="161 169 170 173" />
-      <Unknown index="106" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="107" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="108" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="109" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="110" dependencies="5 154 156 157 160 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="111" dependencies="5 156 161 163 169 170 173 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 271 272 273 274 275" />
-      <Unknown index="112" dependencies="6" />
-      <Unknown index="113" dependencies="6" />
-      <Unknown index="114" dependencies="6 154 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
-      <Unknown index="115" dependencies="6 154 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
-      <Unknown index="116" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="117" dependencies="154 157 160 161 169 170 173" />
-      <Unknown index="118" dependencies="154 157 160 161 162 163 169 170 173" />
-      <Unknown index="119" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="120" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="121" dependencies="6 154 156 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
-      <Unknown index="122" dependencies="6 154 156 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
-      <Unknown index="123" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="124" dependencies="6 154 157 160 161 169 170 173 276 277 278 279 280 281 286 287 288 289 290 291 292 296 297 298 299 300" />
-      <Unknown index="125" dependencies="154 157 160 161 169 170 173" />
-      <Unknown index="126" dependencies="154 157 160 161 169 170 173" />
-      <Unknown index="127" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="128" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="129" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="130" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="131" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="132" dependencies="6 154 156 157 160 161 162 163 169 170 173 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 296 297 298 299 300" />
-      <Unknown index="133" dependencies="7" />
-      <Unknown index="134" dependencies="7" />
-      <Unknown index="135" dependencies="7 154 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
-      <Unknown index="136" dependencies="7 154 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
-      <Unknown index="137" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="138" dependencies="154 157 160 161 169 170 173" />
-      <Unknown index="139" dependencies="154 157 160 161 162 163 169 170 173" />
-      <Unknown index="140" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="141" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="142" dependencies="7 154 156 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
-      <Unknown index="143" dependencies="7 154 156 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
-      <Unknown index="144" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="145" dependencies="7 154 157 160 161 169 170 173 301 302 303 304 305 306 311 312 313 314 315 316 317 321 322 323 324 325" />
-      <Unknown index="146" dependencies="154 157 160 161 169 170 173" />
-      <Unknown index="147" dependencies="154 157 160 161 169 170 173" />
-      <Unknown index="148" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="149" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="150" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="151" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="152" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
-      <Unknown index="153" dependencies="7 154 156 157 160 161 162 163 169 170 173 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 321 322 323 324 325" />
+      <Unknown index="14" dependencies="208 211 214" />
+      <Unknown index="15" dependencies="215" />
+      <Unknown index="16" dependencies="208 216" />
+      <Unknown index="17" dependencies="217" />
+      <Unknown index="18" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="20" dependencies="2 3 6 7 208 210 211 214 215 216 217 223 224 227 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="21" dependencies="4 5 6 7 208 210 211 214 215 216 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 208 209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="28" dependencies="" />
+      <Unknown index="29" dependencies="208 211 214 224" />
+      <Unknown index="30" dependencies="" />
+      <Unknown index="31" dependencies="208 211 214 224" />
+      <Unknown index="32" dependencies="208 211 214 215 224 228" />
+      <Unknown index="33" dependencies="208 211 214 215 224 228" />
+      <Unknown index="34" dependencies="2" />
+      <Unknown index="35" dependencies="2" />
+      <Unknown index="36" dependencies="2 208 211 214 223 230 231 232 233 234 235 240 241 242 243 244 245 246 250 251 252 253 254" />
+      <Unknown index="37" dependencies="2 208 211 214 223 230 231 232 233 234 235 240 241 242 243 244 245 246 250 251 252 253 254" />
+      <Unknown index="38" dependencies="2 208 210 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="39" dependencies="208 211 214 223" />
+      <Unknown index="40" dependencies="208 214 216 223" />
+      <Unknown index="41" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="42" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="43" dependencies="2 208 210 211 214 223 230 231 232 233 234 235 240 241 242 243 244 245 246 250 251 252 253 254" />
+      <Unknown index="44" dependencies="2 208 210 211 214 223 230 231 232 233 234 235 240 241 242 243 244 245 246 250 251 252 253 254" />
+      <Unknown index="45" dependencies="2 208 210 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="46" dependencies="2 208 211 214 223 230 231 232 233 234 235 240 241 242 243 244 245 246 250 251 252 253 254" />
+      <Unknown index="47" dependencies="208 211 214 223" />
+      <Unknown index="48" dependencies="" />
+      <Unknown index="49" dependencies="" />
+      <Unknown index="50" dependencies="" />
+      <Unknown index="51" dependencies="208 211 214 223" />
+      <Unknown index="52" dependencies="208 211 214 223" />
+      <Unknown index="53" dependencies="208 211 214 223" />
+      <Unknown index="54" dependencies="208 211 214 223" />
+      <Unknown index="55" dependencies="208 211 214 223" />
+      <Unknown index="56" dependencies="208 211 214 223" />
+      <Unknown index="57" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="58" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="59" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="60" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="61" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="62" dependencies="2 208 210 211 214 216 223 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 250 251 252 253 254" />
+      <Unknown index="63" dependencies="3" />
+      <Unknown index="64" dependencies="3" />
+      <Unknown index="65" dependencies="3 208 211 214 223 255 256 257 258 259 260 265 266 267 268 269 270 271 275 276 277 278 279" />
+      <Unknown index="66" dependencies="3 208 211 214 223 255 256 257 258 259 260 265 266 267 268 269 270 271 275 276 277 278 279" />
+      <Unknown index="67" dependencies="3 208 210 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="68" dependencies="208 211 214 223" />
+      <Unknown index="69" dependencies="208 214 216 223" />
+      <Unknown index="70" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="71" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="72" dependencies="3 208 210 211 214 223 255 256 257 258 259 260 265 266 267 268 269 270 271 275 276 277 278 279" />
+      <Unknown index="73" dependencies="3 208 210 211 214 223 255 256 257 258 259 260 265 266 267 268 269 270 271 275 276 277 278 279" />
+      <Unknown index="74" dependencies="3 208 210 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="75" dependencies="3 208 211 214 223 255 256 257 258 259 260 265 266 267 268 269 270 271 275 276 277 278 279" />
+      <Unknown index="76" dependencies="208 211 214 223" />
+      <Unknown index="77" dependencies="" />
+      <Unknown index="78" dependencies="" />
+      <Unknown index="79" dependencies="" />
+      <Unknown index="80" dependencies="208 211 214 223" />
+      <Unknown index="81" dependencies="208 211 214 223" />
+      <Unknown index="82" dependencies="208 211 214 223" />
+      <Unknown index="83" dependencies="208 211 214 223" />
+      <Unknown index="84" dependencies="208 211 214 223" />
+      <Unknown index="85" dependencies="208 211 214 223" />
+      <Unknown index="86" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="87" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="88" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="89" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="90" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="91" dependencies="3 208 210 211 214 216 223 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 275 276 277 278 279" />
+      <Unknown index="92" dependencies="4" />
+      <Unknown index="93" dependencies="4" />
+      <Unknown index="94" dependencies="4 215 223 224 227 280 281 282 283 284 285 290 291 292 293 294 295 296 300 301 302 303 304" />
+      <Unknown index="95" dependencies="4 215 223 224 227 280 281 282 283 284 285 290 291 292 293 294 295 296 300 301 302 303 304" />
+      <Unknown index="96" dependencies="4 210 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="97" dependencies="215 223 224 227" />
+      <Unknown index="98" dependencies="215 217 223 224 227" />
+      <Unknown index="99" dependencies="4 210 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="100" dependencies="4 210 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="101" dependencies="4 210 215 223 224 227 280 281 282 283 284 285 290 291 292 293 294 295 296 300 301 302 303 304" />
+      <Unknown index="102" dependencies="4 210 215 223 224 227 280 281 282 283 284 285 290 291 292 293 294 295 296 300 301 302 303 304" />
+      <Unknown index="103" dependencies="4 210 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="104" dependencies="4 215 223 224 227 280 281 282 283 284 285 290 291 292 293 294 295 296 300 301 302 303 304" />
+      <Unknown index="105" dependencies="" />
+      <Unknown index="106" dependencies="215 223 224 227" />
+      <Unknown index="107" dependencies="208 211 214 223" />
+      <Unknown index="108" dependencies="208 211 214 223" />
+      <Unknown index="109" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="110" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="111" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="112" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="113" dependencies="208 211 214 215 224 227" />
+      <Unknown index="114" dependencies="208 211 214 215 224 227" />
+      <Unknown index="115" dependencies="4 208 210 211 214 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="116" dependencies="4 208 210 211 214 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="117" dependencies="4 210 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="118" dependencies="4 208 210 211 214 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="119" dependencies="4 208 210 211 214 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="120" dependencies="4 210 215 217 223 224 227 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 300 301 302 303 304" />
+      <Unknown index="121" dependencies="5" />
+      <Unknown index="122" dependencies="5" />
+      <Unknown index="123" dependencies="5 215 223 224 227 305 306 307 308 309 310 315 316 317 318 319 320 321 325 326 327 328 329" />
+      <Unknown index="124" dependencies="5 215 223 224 227 305 306 307 308 309 310 315 316 317 318 319 320 321 325 326 327 328 329" />
+      <Unknown index="125" dependencies="5 210 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="126" dependencies="215 223 224 227" />
+      <Unknown index="127" dependencies="215 217 223 224 227" />
+      <Unknown index="128" dependencies="5 210 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="129" dependencies="5 210 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="130" dependencies="5 210 215 223 224 227 305 306 307 308 309 310 315 316 317 318 319 320 321 325 326 327 328 329" />
+      <Unknown index="131" dependencies="5 210 215 223 224 227 305 306 307 308 309 310 315 316 317 318 319 320 321 325 326 327 328 329" />
+      <Unknown index="132" dependencies="5 210 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="133" dependencies="5 215 223 224 227 305 306 307 308 309 310 315 316 317 318 319 320 321 325 326 327 328 329" />
+      <Unknown index="134" dependencies="" />
+      <Unknown index="135" dependencies="215 223 224 227" />
+      <Unknown index="136" dependencies="208 211 214 223" />
+      <Unknown index="137" dependencies="208 211 214 223" />
+      <Unknown index="138" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="139" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="140" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="141" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="142" dependencies="208 211 214 215 224 227" />
+      <Unknown index="143" dependencies="208 211 214 215 224 227" />
+      <Unknown index="144" dependencies="5 208 210 211 214 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="145" dependencies="5 208 210 211 214 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="146" dependencies="5 210 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="147" dependencies="5 208 210 211 214 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="148" dependencies="5 208 210 211 214 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="149" dependencies="5 210 215 217 223 224 227 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 325 326 327 328 329" />
+      <Unknown index="150" dependencies="6" />
+      <Unknown index="151" dependencies="6" />
+      <Unknown index="152" dependencies="6 208 211 214 215 223 224 227 330 331 332 333 334 335 340 341 342 343 344 345 346 350 351 352 353 354" />
+      <Unknown index="153" dependencies="6 208 211 214 215 223 224 227 330 331 332 333 334 335 340 341 342 343 344 345 346 350 351 352 353 354" />
+      <Unknown index="154" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="155" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="156" dependencies="208 211 214 215 216 217 223 224 227" />
+      <Unknown index="157" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="158" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="159" dependencies="6 208 210 211 214 215 223 224 227 330 331 332 333 334 335 340 341 342 343 344 345 346 350 351 352 353 354" />
+      <Unknown index="160" dependencies="6 208 210 211 214 215 223 224 227 330 331 332 333 334 335 340 341 342 343 344 345 346 350 351 352 353 354" />
+      <Unknown index="161" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="162" dependencies="6 208 211 214 215 223 224 227 330 331 332 333 334 335 340 341 342 343 344 345 346 350 351 352 353 354" />
+      <Unknown index="163" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="164" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="165" dependencies="" />
+      <Unknown index="166" dependencies="" />
+      <Unknown index="167" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="168" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="169" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="170" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="171" dependencies="208 211 214 215 224 227" />
+      <Unknown index="172" dependencies="208 211 214 215 224 227" />
+      <Unknown index="173" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="174" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="175" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="176" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="177" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="178" dependencies="6 208 210 211 214 215 216 217 223 224 227 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 350 351 352 353 354" />
+      <Unknown index="179" dependencies="7" />
+      <Unknown index="180" dependencies="7" />
+      <Unknown index="181" dependencies="7 208 211 214 215 223 224 227 355 356 357 358 359 360 365 366 367 368 369 370 371 375 376 377 378 379" />
+      <Unknown index="182" dependencies="7 208 211 214 215 223 224 227 355 356 357 358 359 360 365 366 367 368 369 370 371 375 376 377 378 379" />
+      <Unknown index="183" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="184" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="185" dependencies="208 211 214 215 216 217 223 224 227" />
+      <Unknown index="186" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="187" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="188" dependencies="7 208 210 211 214 215 223 224 227 355 356 357 358 359 360 365 366 367 368 369 370 371 375 376 377 378 379" />
+      <Unknown index="189" dependencies="7 208 210 211 214 215 223 224 227 355 356 357 358 359 360 365 366 367 368 369 370 371 375 376 377 378 379" />
+      <Unknown index="190" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="191" dependencies="7 208 211 214 215 223 224 227 355 356 357 358 359 360 365 366 367 368 369 370 371 375 376 377 378 379" />
+      <Unknown index="192" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="193" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="194" dependencies="" />
+      <Unknown index="195" dependencies="" />
+      <Unknown index="196" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="197" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="198" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="199" dependencies="208 211 214 215 223 224 227" />
+      <Unknown index="200" dependencies="208 211 214 215 224 227" />
+      <Unknown index="201" dependencies="208 211 214 215 224 227" />
+      <Unknown index="202" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="203" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="204" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="205" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="206" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
+      <Unknown index="207" dependencies="7 208 210 211 214 215 216 217 223 224 227 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 375 376 377 378 379" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -18,7 +18,7 @@
  * arrays passed in are only read or written during the call. */
 
 /* GUID of this build's modelDescription.xml: pass it to fmi2Instantiate. */
-#define ARM26_GUID "{0f6acd3e-25f2-b51e-1bc0-81bcf28c7661}"
+#define ARM26_GUID "{49ef8907-7bf0-0ca8-c3fa-c667e4a52e07}"
 
 
 /**
@@ -122,6 +122,26 @@
 #define ARM26_VR_CONSTRAINT_FORCE 112
 
 /**
+ * Output: world x of the joint centre, + joint index [m].
+ */
+#define ARM26_VR_POSITION_X 114
+
+/**
+ * Output: world z of the joint centre, + joint index [m].
+ */
+#define ARM26_VR_POSITION_Z 116
+
+/**
+ * Output: world x of the wrist (the forearm's distal end) [m].
+ */
+#define ARM26_VR_WRIST_X 118
+
+/**
+ * Output: world z of the wrist [m].
+ */
+#define ARM26_VR_WRIST_Z 119
+
+/**
  * First per-muscle output; + muscle index × stride + field offset.
  */
 #define ARM26_VR_MUSCLE_OUTPUTS 1000
@@ -211,6 +231,13 @@
  * ellipse 2 at +3.
  */
 #define ARM26_MUSCLE_CONTACT_FORCE 15
+
+/**
+ * Muscle output offset: the path's points in the world, x then z of each: origin
+ * (+0, +1), the deflection point at ellipse 1 (+2, +3) and at ellipse 2 (+4, +5), the
+ * insertion (+6, +7) [m].
+ */
+#define ARM26_MUSCLE_PATH_POINTS 30
 
 /**
  * Parameter (Boolean): shoulder locked.

@@ -274,10 +274,19 @@ fn union(maps: &[Deps]) -> Deps {
     out
 }
 
+/// The outputs whose declared dependencies may over-approximate (see [`assert_declared`]).
+const SLIDING: [&str; 4] = [
+    ".ellipse1.point_x",
+    ".ellipse1.point_z",
+    ".ellipse2.point_x",
+    ".ellipse2.point_z",
+];
+
 /// Checks that the declared dependencies of every output are exactly the derived ones (the
 /// union over the settings tried): none moves an output undeclared, and every declared one
-/// moves it in some setting.
+/// moves it in some setting (the [`SLIDING`] outputs: may over-approximate).
 #[track_caller]
+
 fn assert_declared(d: &Declared, what: &str, declared: &Deps, derived: &[Deps]) {
     let all = union(derived);
     assert_eq!(
@@ -288,7 +297,14 @@ fn assert_declared(d: &Declared, what: &str, declared: &Deps, derived: &[Deps]) 
     let mut report = Vec::new();
     for (o, decl) in declared {
         let under: BTreeSet<usize> = all[o].difference(decl).copied().collect();
-        let over: BTreeSet<usize> = decl.difference(&all[o]).copied().collect();
+        let mut over: BTreeSet<usize> = decl.difference(&all[o]).copied().collect();
+        // A path's deflection point slides along its slot with the whole path, or sits
+        // pinned at a slot end: which of the path's knowns move it depends on postures and
+        // parameters the settings cannot cover, so its declaration is the whole path's
+        // geometry, an over-approximation. Only a missing dependency is a defect there.
+        if SLIDING.iter().any(|f| d.var(*o).name.ends_with(f)) {
+            over.clear();
+        }
         if !under.is_empty() || !over.is_empty() {
             report.push(format!(
                 "{}: moved by undeclared {:?}; declared, never moved {:?}",

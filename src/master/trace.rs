@@ -100,6 +100,63 @@ impl Trace {
     }
 }
 
+impl Trace {
+    /// Reads what [`Trace::to_csv`] wrote (a `time` column first, headers `name [unit]` or
+    /// `name`, one number per cell). Errors name the line and the column.
+    pub fn from_csv(name: &str, text: &str) -> Result<Self, String> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty());
+        let (_, header) = lines.next().ok_or("an empty file: no header line")?;
+        let split = |h: &str| -> (String, String) {
+            let h = h.trim();
+            match h.strip_suffix(']').and_then(|x| x.rsplit_once(" [")) {
+                Some((n, u)) => (n.to_owned(), u.to_owned()),
+                None => (h.to_owned(), String::new()),
+            }
+        };
+        let mut heads = header.split(',').map(split);
+        match heads.next() {
+            Some((t, _)) if t == "time" => {}
+            other => {
+                return Err(format!(
+                    "line 1: the first column must be `time`, not {:?}",
+                    other.map(|x| x.0).unwrap_or_default()
+                ))
+            }
+        }
+        let (names, units): (Vec<String>, Vec<String>) = heads.unzip();
+        let mut trace = Trace::new(name, names).with_units(units);
+        let width = trace.names.len();
+        let mut row = vec![0.0; width];
+        for (k, line) in lines {
+            let mut cells = line.split(',');
+            let mut number = |c: usize| -> Result<f64, String> {
+                let cell = cells
+                    .next()
+                    .ok_or_else(|| format!("line {}: {} columns expected", k + 1, width + 1))?;
+                cell.trim().parse::<f64>().map_err(|_| {
+                    format!("line {}, column {}: {cell:?} is not a number", k + 1, c + 1)
+                })
+            };
+            let t = number(0)?;
+            for (c, v) in row.iter_mut().enumerate() {
+                *v = number(c + 1)?;
+            }
+            if cells.next().is_some() {
+                return Err(format!("line {}: more than {} columns", k + 1, width + 1));
+            }
+            if trace.time.last().is_some_and(|last| !(t > *last)) {
+                return Err(format!("line {}: time {t} does not increase", k + 1));
+            }
+            trace.push(t, &row);
+        }
+        Ok(trace)
+    }
+}
+
 /// The shortest text that parses back to `v` exactly: plain decimals for magnitudes in
 /// [1e-4, 1e15), scientific notation otherwise (so 1e-30 is not thirty digits); zero of
 /// either sign is `0`.
@@ -129,6 +186,19 @@ mod tests {
         assert_eq!(t.to_csv(), "time [s],a,b\n0,0,1\n1,2,3\n");
         let t = t.with_units(vec!["rad".into(), String::new()]);
         assert!(t.to_csv().starts_with("time [s],a [rad],b\n"));
+        // and back, exactly
+        assert_eq!(Trace::from_csv("x", &t.to_csv()), Ok(t.clone()));
+        for (bad, why) in [
+            ("", "empty"),
+            ("t,a\n0,1\n", "first column must be `time`"),
+            ("time,a\n0,x\n", "line 2, column 2: \"x\" is not a number"),
+            ("time,a\n0\n", "line 2: 2 columns expected"),
+            ("time,a\n0,1,2\n", "line 2: more than 2 columns"),
+            ("time,a\n0,1\n0,2\n", "line 3: time 0 does not increase"),
+        ] {
+            let e = Trace::from_csv("x", bad).unwrap_err();
+            assert!(e.contains(why), "{bad:?}: {e}");
+        }
     }
 
     #[test]

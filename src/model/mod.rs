@@ -100,6 +100,10 @@ pub struct Evaluation {
     pub constraint_force: [Vec2; N_JOINTS],
     /// Net muscle force on the upper arm and on the forearm, world (x, z) [N].
     pub muscle_force_on_segment: [Vec2; N_JOINTS],
+    /// World position of each joint centre (shoulder, elbow), (x, z) [m].
+    pub joint_position: [Vec2; N_JOINTS],
+    /// World position of the wrist, the forearm's distal end, (x, z) [m].
+    pub wrist: Vec2,
 }
 
 /// Whether every value of `v` is below `bound` in magnitude (false for NaN and ±∞).
@@ -181,6 +185,8 @@ impl Evaluation {
             applied_torque,
             constraint_force,
             muscle_force_on_segment,
+            joint_position,
+            wrist,
         } = self;
         muscles.iter().fold(true, |ok, m| ok & m.all_below(bound))
             & [angle, velocity, acceleration, muscle_torque, applied_torque]
@@ -189,6 +195,8 @@ impl Evaluation {
             & constraint_force
                 .iter()
                 .chain(muscle_force_on_segment)
+                .chain(joint_position)
+                .chain(std::iter::once(wrist))
                 .fold(true, |ok, v| ok & all_below(v, bound))
     }
 }
@@ -495,9 +503,15 @@ impl Arm26 {
         let omega = self.velocities(x);
         let opts = &self.params.options;
         let pose = self.pose(theta);
+        let forearm = &self.params.skeleton.forearm;
         let mut ev = Evaluation {
             angle: theta,
             velocity: omega,
+            joint_position: [pose.shoulder, pose.elbow],
+            wrist: skeleton::add(
+                pose.elbow,
+                pose.direction(Body::Forearm, [0.0, -forearm.length]),
+            ),
             ..Default::default()
         };
         let mut seg_force = [[0.0; 2]; 2];

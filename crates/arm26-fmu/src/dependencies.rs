@@ -20,10 +20,13 @@
 //!   quantities on its stimulation, its own parameters and the joints and segments its
 //!   path spans, the joint quantities on every muscle crossing the joint, the dynamics
 //!   (accelerations, constraint forces) on everything but the integrator tolerance. The
-//!   start time does not enter (the model is autonomous), nor do `tolerance`,
-//!   `forearm.length` (used by no equation) or `hatze_m` (the rate of γ, not an output).
+//!   start time does not enter (the model is autonomous), nor do `tolerance` or `hatze_m`
+//!   (the rate of γ, not an output); `forearm.length` places the wrist only. The positions
+//!   (joint centres, the wrist, the path points) depend on the angles that turn their
+//!   bodies and the parameters that place the bodies' frames.
 //!
-//! The declaration is the union over every parameter setting: a known that moves an output
+//! The declaration is the union over every parameter setting (for the paths' deflection
+//! points an over-approximation: the whole path's geometry): a known that moves an output
 //! only at some operating point (a fibre longer than optimal for the descending limb, a
 //! stretched PEE, a lengthening CE for the eccentric Hill constants, an active via-ellipse,
 //! a free shoulder) is declared. `tests/fmu_dependencies.rs` derives both through the FMU.
@@ -52,8 +55,12 @@ enum Tag {
     Dynamics,
     /// `upper_arm.com`: the upper arm's body frame (its points) and the dynamics.
     UpperArmCom,
-    /// `upper_arm.length` and `forearm.com`: the forearm's body frame and the dynamics.
-    ForearmFrame,
+    /// `upper_arm.length`: the elbow's position, the forearm's body frame and the dynamics.
+    UpperArmLength,
+    /// `forearm.com`: the forearm's body frame and the dynamics.
+    ForearmCom,
+    /// `forearm.length`: the wrist's position only.
+    ForearmLength,
     /// `muscles_active`: every muscle force.
     MusclesActive,
     /// A muscle parameter of its static equilibrium (force-length, PEE, SEE, activity).
@@ -90,7 +97,7 @@ const STATIC_FIELDS: [&str; 18] = [
 const RATE_FIELDS: [&str; 6] = ["A_rel0", "B_rel0", "S_e", "F_e", "D_SE", "R_SE"];
 
 /// What a known can move; `None` for a known that moves no initial output (`tolerance`,
-/// `forearm.length`, `hatze_m`) and for the variables that are not knowns.
+/// `hatze_m`) and for the variables that are not knowns.
 fn tag(k: &Variable) -> Option<Tag> {
     let m = k.member();
     match (k.causality(), k.ty()) {
@@ -119,8 +126,9 @@ fn tag(k: &Variable) -> Option<Tag> {
             },
             v if v >= ARM26_VR_UPPER_ARM => match (m, k.field()) {
                 (0, "com") => Some(Tag::UpperArmCom),
-                (0, "length") | (1, "com") => Some(Tag::ForearmFrame),
-                (1, "length") => None,
+                (0, "length") => Some(Tag::UpperArmLength),
+                (1, "com") => Some(Tag::ForearmCom),
+                (1, "length") => Some(Tag::ForearmLength),
                 _ => Some(Tag::Dynamics), // masses, inertias
             },
             // gravity_acceleration, joint damping, added inertias
@@ -165,9 +173,24 @@ fn geometry(m: usize) -> Vec<Tag> {
         t.push(Tag::UpperArmCom);
     }
     if fore {
-        t.push(Tag::ForearmFrame);
+        t.extend([Tag::UpperArmLength, Tag::ForearmCom]);
     }
     t
+}
+
+/// What the world position of a point fixed to `body` depends on: the angles that turn
+/// the body and the parameters that place its frame.
+fn frame(body: Body) -> Vec<Tag> {
+    let shoulder = [Tag::ShoulderLocked, Tag::LockedAngle, Tag::InitialAngle(0)];
+    match body {
+        Body::Thorax => Vec::new(),
+        Body::UpperArm => [&shoulder[..], &[Tag::UpperArmCom]].concat(),
+        Body::Forearm => [
+            &shoulder[..],
+            &[Tag::InitialAngle(1), Tag::UpperArmLength, Tag::ForearmCom],
+        ]
+        .concat(),
+    }
 }
 
 /// What a muscle's lengthening velocity adds: the velocities of the joints it crosses.
@@ -228,9 +251,43 @@ fn tags(out: &Variable) -> Vec<Tag> {
                 vec![Tag::ShoulderLocked, Tag::LockedAngle, Tag::InitialAngle(0)],
             ]
             .concat(),
+            // the path in the world: the origin and insertion are fixed to their bodies,
+            // the deflection points slide along their slots with the whole path
+            "origin_x" | "origin_z" => frame(ArmParams::default().muscles[m].path.origin.body),
+            "insertion_x" | "insertion_z" => {
+                frame(ArmParams::default().muscles[m].path.insertion.body)
+            }
+            // a deflection point slides along its slot with the whole path: declared with
+            // the path's geometry (where it sits pinned at a slot end for every reachable
+            // posture, some of these do not move it: a sound over-approximation)
+            "ellipse1.point_x" | "ellipse1.point_z" | "ellipse2.point_x" | "ellipse2.point_z" => {
+                let k = usize::from(field.starts_with("ellipse2"));
+                let body = ArmParams::default().muscles[m].path.ellipses[k].body;
+                [frame(body), geometry(m)].concat()
+            }
             // F_CE, F_MTU, the contact force magnitudes
             _ => force(m),
         };
+    }
+    let shoulder_angle = [Tag::ShoulderLocked, Tag::LockedAngle, Tag::InitialAngle(0)];
+    match (field, m) {
+        // the shoulder is fixed; the elbow hangs from it by the upper arm
+        ("position_x" | "position_z", 0) => return Vec::new(),
+        ("position_x" | "position_z", _) => {
+            return [&shoulder_angle[..], &[Tag::UpperArmLength]].concat()
+        }
+        ("wrist.position_x" | "wrist.position_z", _) => {
+            return [
+                &shoulder_angle[..],
+                &[
+                    Tag::InitialAngle(1),
+                    Tag::UpperArmLength,
+                    Tag::ForearmLength,
+                ],
+            ]
+            .concat()
+        }
+        _ => {}
     }
     let muscles = |joint: Option<usize>| -> Vec<Tag> {
         (0..N_MUSCLES)
@@ -256,7 +313,8 @@ fn tags(out: &Variable) -> Vec<Tag> {
                 Tag::InitialVelocity(1),
                 Tag::Dynamics,
                 Tag::UpperArmCom,
-                Tag::ForearmFrame,
+                Tag::UpperArmLength,
+                Tag::ForearmCom,
             ]);
             t.push(Tag::LockedAngle);
             // a locked shoulder does not accelerate, whatever its angle
@@ -286,13 +344,13 @@ mod tests {
     use crate::variables::table;
 
     #[test]
-    fn every_known_but_three_kinds_moves_an_initial_output() {
+    fn every_known_but_two_kinds_moves_an_initial_output() {
         let inert: Vec<String> = table()
             .filter(|k| matches!(k.causality(), Causality::Input | Causality::Parameter))
             .filter(|k| tag(k).is_none())
             .map(|k| k.name().to_string())
             .collect();
-        let mut want = vec!["tolerance".to_string(), "forearm.length".to_string()];
+        let mut want = vec!["tolerance".to_string()];
         want.extend(
             arm26_model::model::MUSCLE_NAMES
                 .iter()

@@ -424,6 +424,22 @@ const MUSCLE_OUTPUTS: &[Row] = &[
         .unit("m").about("moment arm about the shoulder, positive = anteverting"),
     Row::new(ARM26_MUSCLE_MOMENT_ARM_ELBOW, "moment_arm_elbow", A::Muscle(|m| m.moment_arm[1]))
         .unit("m").about("moment arm about the elbow, positive = flexing"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS, "origin_x", A::Muscle(|m| m.path.points[0][0]))
+        .unit("m").about("path origin, world x (anterior)"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 1, "origin_z", A::Muscle(|m| m.path.points[0][1]))
+        .unit("m").about("path origin, world z (superior)"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 2, "ellipse1.point_x", A::Muscle(|m| m.path.points[1][0]))
+        .unit("m").about("where the path passes via-ellipse 1, world x"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 3, "ellipse1.point_z", A::Muscle(|m| m.path.points[1][1]))
+        .unit("m").about("where the path passes via-ellipse 1, world z"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 4, "ellipse2.point_x", A::Muscle(|m| m.path.points[2][0]))
+        .unit("m").about("where the path passes via-ellipse 2, world x"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 5, "ellipse2.point_z", A::Muscle(|m| m.path.points[2][1]))
+        .unit("m").about("where the path passes via-ellipse 2, world z"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 6, "insertion_x", A::Muscle(|m| m.path.points[3][0]))
+        .unit("m").about("path insertion, world x"),
+    Row::new(ARM26_MUSCLE_PATH_POINTS + 7, "insertion_z", A::Muscle(|m| m.path.points[3][1]))
+        .unit("m").about("path insertion, world z"),
 ];
 
 /// The contact force at one via-ellipse, per component (the description is the
@@ -503,7 +519,7 @@ const MUSCLE_PARAMS: &[Row] = &[
 
 /// The table, in the order of `ModelVariables`.
 #[rustfmt::skip]
-const TABLE: [Group; 9] = [
+const TABLE: [Group; 10] = [
     // FMI 2.0 §2.2.7: the independent variable is a Real without `start` (and without
     // `initial`), variability continuous; name "time" and unit "s" are the recommended
     // ones. The FMI Library that libcosim loads FMUs with (versions before its 2024 fix)
@@ -550,6 +566,16 @@ const TABLE: [Group; 9] = [
         Row::new(ARM26_VR_CONSTRAINT_FORCE, "constraint_force",
                  A::Joint(|e, j| norm(e.constraint_force[j])))
             .unit("N").feeds(JointInputs).about("magnitude of the joint constraint force"),
+        Row::new(ARM26_VR_POSITION_X, "position_x", A::Joint(|e, j| e.joint_position[j][0]))
+            .unit("m").about("joint centre, world x (anterior; the shoulder is fixed)"),
+        Row::new(ARM26_VR_POSITION_Z, "position_z", A::Joint(|e, j| e.joint_position[j][1]))
+            .unit("m").about("joint centre, world z (superior)"),
+    ]),
+    Group::new(Output, Type::Real, Members::One, &[
+        Row::new(ARM26_VR_WRIST_X, "wrist.position_x", A::Joint(|e, _| e.wrist[0])).unit("m")
+            .about("the wrist (the forearm's distal end), world x"),
+        Row::new(ARM26_VR_WRIST_Z, "wrist.position_z", A::Joint(|e, _| e.wrist[1])).unit("m")
+            .about("the wrist, world z"),
     ]),
     Group::new(Output, Type::Real, Members::Muscles, MUSCLE_OUTPUTS)
         .blocks(ARM26_VR_MUSCLE_OUTPUTS, ARM26_VR_MUSCLE_STRIDE)

@@ -47,6 +47,14 @@ pub const ARM26_VR_CONSTRAINT_FORCE_X: u32 = 108;
 pub const ARM26_VR_CONSTRAINT_FORCE_Z: u32 = 110;
 /// Output: joint constraint force magnitude, + joint index [N].
 pub const ARM26_VR_CONSTRAINT_FORCE: u32 = 112;
+/// Output: world x of the joint centre, + joint index [m].
+pub const ARM26_VR_POSITION_X: u32 = 114;
+/// Output: world z of the joint centre, + joint index [m].
+pub const ARM26_VR_POSITION_Z: u32 = 116;
+/// Output: world x of the wrist (the forearm's distal end) [m].
+pub const ARM26_VR_WRIST_X: u32 = 118;
+/// Output: world z of the wrist [m].
+pub const ARM26_VR_WRIST_Z: u32 = 119;
 
 /// First per-muscle output; + muscle index × stride + field offset.
 pub const ARM26_VR_MUSCLE_OUTPUTS: u32 = 1000;
@@ -85,6 +93,10 @@ pub const ARM26_MUSCLE_MOMENT_ARM_ELBOW: u32 = 14;
 /// Muscle output offset: contact force at ellipse 1, x [N]; z and magnitude follow; then
 /// ellipse 2 at +3.
 pub const ARM26_MUSCLE_CONTACT_FORCE: u32 = 15;
+/// Muscle output offset: the path's points in the world, x then z of each: origin
+/// (+0, +1), the deflection point at ellipse 1 (+2, +3) and at ellipse 2 (+4, +5), the
+/// insertion (+6, +7) [m].
+pub const ARM26_MUSCLE_PATH_POINTS: u32 = 30;
 
 /// Parameter (Boolean): shoulder locked.
 pub const ARM26_VR_SHOULDER_LOCKED: u32 = 5000;

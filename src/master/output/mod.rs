@@ -2,6 +2,7 @@
 //! CSVs, summary and page (`index.html`) of `reproduce`, and the reports of `calibrate` and
 //! `explore`.
 
+pub mod animation;
 pub mod calibration_report;
 pub mod explore_report;
 pub mod figures;
