@@ -31,6 +31,7 @@
 mod package;
 
 use arm26::control::reflex::{self, ReflexGains, SpindleReflex};
+use arm26::master::trace::csv_number as num;
 use arm26::master::{Fmu, Instance};
 use arm26::model::{MUSCLE_NAMES, N_MUSCLES};
 use arm26::reference;
@@ -318,11 +319,18 @@ fn simulate(arm_fmu: &Arc<Fmu>, exo_fmu: &Arc<Fmu>, run: &Run) -> Result<Outcome
         peak_reflex: 0.0,
         peak_exo_torque: 0.0,
     };
-    out.csv
-        .push_str("t,elbow_angle_deg,elbow_velocity,perturbation,exo_torque");
-    for prefix in ["u", "u_closed", "l_CE", "v_CE"] {
+    // SI values, each header with its unit in brackets, as `arm26 reproduce`'s runs/*.csv
+    out.csv.push_str(
+        "time [s],elbow.angle [rad],elbow.velocity [rad/s],perturbation_torque [N.m],exoskeleton.interaction_torque [N.m]",
+    );
+    for (prefix, unit) in [
+        ("u", "1"),
+        ("u_closed", "1"),
+        ("l_CE", "m"),
+        ("v_CE", "m/s"),
+    ] {
         for m in MUSCLE_NAMES {
-            let _ = write!(out.csv, ",{prefix}.{m}");
+            let _ = write!(out.csv, ",{prefix}.{m} [{unit}]");
         }
     }
     out.csv.push('\n');
@@ -372,14 +380,15 @@ fn simulate(arm_fmu: &Arc<Fmu>, exo_fmu: &Arc<Fmu>, run: &Run) -> Result<Outcome
         out.v_ce.push(v_ce);
         out.peak_reflex = closed.iter().fold(out.peak_reflex, |m, c| m.max(c.abs()));
         out.peak_exo_torque = out.peak_exo_torque.max(tau_exo.abs());
-        let _ = write!(
-            out.csv,
-            "{t:.3},{},{},{tau_p},{tau_exo}",
-            y[0].to_degrees(),
-            y[1]
-        );
-        for v in u.iter().chain(&closed).chain(&l_ce).chain(&v_ce) {
-            let _ = write!(out.csv, ",{v}");
+        out.csv.push_str(&num(t));
+        for v in [y[0], y[1], tau_p, tau_exo]
+            .iter()
+            .chain(&u)
+            .chain(&closed)
+            .chain(&l_ce)
+            .chain(&v_ce)
+        {
+            let _ = write!(out.csv, ",{}", num(*v));
         }
         out.csv.push('\n');
 
