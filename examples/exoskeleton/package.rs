@@ -1,11 +1,13 @@
-//! Packages `Exoskeleton.fmu` (used through `#[path]` by `couple.rs`,
-//! `tests/exoskeleton.rs` and `tests/fmu_dependencies.rs`).
+//! Packages `Exoskeleton.fmu` (used through `#[path]` by `couple.rs`, the `arm26-fmu`
+//! program (`--exoskeleton`, `--ssp`), `tests/exoskeleton.rs`, `tests/fmu_dependencies.rs`
+//! and `tests/cosim_tools.rs`).
 //!
 //! - input: the cdylib of the `exo_fmu` example (`cargo build --release --example
 //!   exo_fmu` puts it in `<target-dir>/release/examples/libexo_fmu.so`);
 //! - output: the `.fmu` archive with `modelDescription.xml` from [`description`] and that
-//!   library as `binaries/linux64/Exoskeleton.so`, written by
-//!   `arm26::master::fmu::package::write_archive`.
+//!   library as `binaries/linux64/Exoskeleton.so`, written atomically by
+//!   `arm26::master::fmu::package::write_archive` ([`package`]), or its bytes
+//!   ([`fmu_bytes`], for an SSP).
 
 #[path = "exo_description.rs"]
 #[allow(dead_code)]
@@ -47,16 +49,35 @@ pub fn build_and_package(
     package(&cdylib_in(&target_dir.join("release")), out)
 }
 
-/// Writes `out` (creating its directory): `modelDescription.xml` and the shared library
-/// `so` as `binaries/linux64/Exoskeleton.so`. Returns the GUID written.
-pub fn package(so: &Path, out: &Path) -> Result<String, String> {
-    let binary = std::fs::read(so).map_err(|e| {
+/// The bytes of the exoskeleton library `so`; the error says how to build it.
+pub fn read_binary(so: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(so).map_err(|e| {
         format!(
             "cannot read the exoskeleton binary {}: {e} \
              (build it with `cargo build --release --example exo_fmu`)",
             so.display()
         )
-    })?;
+    })
+}
+
+/// The bytes of `Exoskeleton.fmu` with the library `binary` (`what` names it in errors).
+#[allow(dead_code)]
+pub fn fmu_bytes(binary: &[u8], what: &Path) -> Result<Vec<u8>, String> {
+    let xml = description::model_description_xml();
+    let so_entry = format!("binaries/linux64/{}.so", description::MODEL_IDENTIFIER);
+    arm26::master::fmu::package::archive_bytes(
+        what,
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            (&so_entry, binary),
+        ],
+    )
+}
+
+/// Writes `out` (creating its directory): `modelDescription.xml` and the shared library
+/// `so` as `binaries/linux64/Exoskeleton.so`. Returns the GUID written.
+pub fn package(so: &Path, out: &Path) -> Result<String, String> {
+    let binary = read_binary(so)?;
     let xml = description::model_description_xml();
     let so_entry = format!("binaries/linux64/{}.so", description::MODEL_IDENTIFIER);
     arm26::master::fmu::package::write_archive(

@@ -3,6 +3,11 @@
 //! communication point exactly on every switching time (0.1 s, t1, t2, perturbation onset
 //! and end), so the open loop switches where it should and criteria vary smoothly with t1.
 //!
+//! With [`RunSpec::fixed_grid`] the loop communicates on the uniform grid only, as an FMI
+//! tool with a fixed communication step does (libcosim, fmpy's step loop, an SSP run of
+//! `Controller.fmu` with `Arm26.fmu`): the open loop and the pulse are then evaluated at the
+//! grid points only, so a switching time between two points takes effect at the next one.
+//!
 //! The spindle reflex samples the fibre lengths and velocities on the uniform grid only
 //! (its delay line is a ring buffer of whole steps); between grid points its output is held.
 
@@ -141,6 +146,11 @@ pub struct RunSpec {
     pub duration: f64,
     /// Uniform communication step [s].
     pub dt: f64,
+    /// Communicate on the uniform grid only (no extra points on the switching times): the
+    /// open loop and the pulse are sampled at the grid points t_k = k dt, and every step is
+    /// fmi2DoStep(t_k, dt), as a fixed-step FMI tool calls it. `false` (the experiments): a
+    /// communication point on every switching time too, steps between adjacent points.
+    pub fixed_grid: bool,
 }
 
 /// What a run produced.
@@ -265,6 +275,9 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
     if let Some(i) = spec.impulse {
         events.extend([i.start, i.start + i.duration]);
     }
+    if spec.fixed_grid {
+        events.clear();
+    }
     let points = communication_points(spec.duration, spec.dt, &events);
     let mut names: Vec<String> = recorded_outputs();
     names.push("elbow.external_torque".into());
@@ -344,7 +357,13 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
             inst.set_real(&v.stim, &u)?;
         }
         inst.set_real(&[v.torque], &[tau])?;
-        inst.do_step(t, points[k + 1] - t)?;
+        // on the fixed grid every step is dt from t_k = k dt, as a fixed-step tool calls it
+        let h = if spec.fixed_grid {
+            spec.dt
+        } else {
+            points[k + 1] - t
+        };
+        inst.do_step(t, h)?;
     }
     inst.terminate()?;
     Ok(RunResult {

@@ -18,6 +18,7 @@ pub mod files;
 pub mod fmu;
 pub mod output;
 pub mod paper;
+pub mod ssp;
 pub mod trace;
 
 pub use fmu::importer::{Fmu, ImportError, Instance, Instantiate, Success};

@@ -251,6 +251,7 @@ pub fn movement_spec(p: &ControlParams, m: &Movement, open: Triphasic, name: &st
         impulse: None,
         duration: p.duration,
         dt: p.dt,
+        fixed_grid: false,
     }
 }
 

@@ -3,6 +3,13 @@
 //! description and page generated from its variable table (committed in `fmu/`, checked
 //! against the table by that crate's tests).
 //!
+//! `Controller.fmu` ([`write_controller_fmu`]): the committed
+//! `crates/controller-fmu/fmu/modelDescription.xml`, the library `libcontroller.so` of
+//! `crates/controller-fmu` as `binaries/linux64/Controller.so` (found beside the program:
+//! [`find_library_named`], not built into it, so `cargo build` stays as it was) and the
+//! resources the caller generates (`resources/reference.csv`, the spindle reference λ,
+//! λ̇ of the control setting's reference flexion: see `arm26::master::ssp`).
+//!
 //! The multi-platform FMUs ([`Platform`], [`CrossBuild`], [`write_fmu_platforms`]):
 //! binaries for `linux64` (x86_64, glibc 2.17), `win64`, `darwin64` (one universal
 //! x86_64 + arm64 dylib) and `aarch64-linux` (glibc 2.17), cross-built from an x86_64
@@ -12,6 +19,10 @@
 //! FMI 3.0 platform tuple, hence `binaries/aarch64-linux`. (fmpy 0.3.32 loads an FMI 2.0
 //! binary from `binaries/linux64` on ARM Linux too; an importer there that does so needs
 //! the library path given, e.g. `FMU2Slave(libraryPath=...)`.)
+//!
+//! Every archive is assembled in memory and written with
+//! [`crate::master::files::write_atomic`]: an interrupted packaging leaves the previous
+//! file or none, never a truncated one.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -21,6 +32,24 @@ pub const MODEL_DESCRIPTION: &str = include_str!("../../../fmu/modelDescription.
 
 /// The documentation page of the FMU (`fmu/documentation/index.html`).
 pub const DOCUMENTATION: &str = include_str!("../../../fmu/documentation/index.html");
+
+/// The model identifier of `Controller.fmu` (`binaries/<platform>/Controller.so`).
+pub const CONTROLLER_MODEL_IDENTIFIER: &str = "Controller";
+
+/// The model description of `Controller.fmu`, committed by its crate
+/// (`crates/controller-fmu/fmu/modelDescription.xml`, drift-tested there).
+pub const CONTROLLER_MODEL_DESCRIPTION: &str =
+    include_str!("../../../crates/controller-fmu/fmu/modelDescription.xml");
+
+/// The file cargo builds for `crates/controller-fmu` on Linux.
+pub const CONTROLLER_LIBRARY: &str = "libcontroller.so";
+
+/// The GUID of [`CONTROLLER_MODEL_DESCRIPTION`].
+pub fn controller_guid() -> Result<String, String> {
+    crate::master::fmu::description::parse(CONTROLLER_MODEL_DESCRIPTION)
+        .map(|d| d.guid)
+        .map_err(|e| format!("crates/controller-fmu/fmu/modelDescription.xml: {e}"))
+}
 
 /// The GUID of [`MODEL_DESCRIPTION`].
 pub fn guid() -> Result<String, String> {
@@ -56,11 +85,15 @@ pub fn default_library(exe: &Path) -> Result<std::borrow::Cow<'static, [u8]>, St
 /// The compiled library next to `exe` (a program of this workspace): `libarm26.so` beside
 /// it or in `deps/`, where `cargo run`/`cargo test` leave the fresh build; the newer one.
 pub fn find_library(exe: &Path) -> PathBuf {
+    find_library_named(exe, "libarm26.so")
+}
+
+/// The library `file` of this workspace next to `exe`: beside it or in `deps/` (where
+/// `cargo build` and `cargo test` leave a fresh build), the newer one; the path beside
+/// `exe` when neither exists.
+pub fn find_library_named(exe: &Path, file: &str) -> PathBuf {
     let dir = exe.parent().unwrap_or(Path::new("."));
-    let candidates = [
-        dir.join("libarm26.so"),
-        dir.join("deps").join("libarm26.so"),
-    ];
+    let candidates = [dir.join(file), dir.join("deps").join(file)];
     let modified = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
     candidates
         .iter()
@@ -70,27 +103,34 @@ pub fn find_library(exe: &Path) -> PathBuf {
         .unwrap_or_else(|| candidates[0].clone())
 }
 
+/// The bytes of a zip archive with `entries` (name, bytes), deflated, forward slashes as
+/// given (`what` names the archive in errors).
+pub fn archive_bytes(what: &Path, entries: &[(&str, &[u8])]) -> Result<Vec<u8>, String> {
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for (name, data) in entries {
+        zip.start_file(*name, opts)
+            .map_err(|e| format!("{}: {name}: {e}", what.display()))?;
+        zip.write_all(data)
+            .map_err(|e| format!("{}: {name}: {e}", what.display()))?;
+    }
+    let cursor = zip
+        .finish()
+        .map_err(|e| format!("{}: {e}", what.display()))?;
+    Ok(cursor.into_inner())
+}
+
 /// Writes the archive `out` (creating its directory) with `entries` (name, bytes), deflated,
-/// forward slashes as given: the one writer behind every `.fmu` this repository builds.
+/// forward slashes as given, atomically: the one writer behind every `.fmu` and `.ssp` this
+/// repository builds.
 pub fn write_archive(out: &Path, entries: &[(&str, &[u8])]) -> Result<(), String> {
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let file =
-        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let opts = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated);
-    for (name, data) in entries {
-        zip.start_file(*name, opts)
-            .map_err(|e| format!("{}: {name}: {e}", out.display()))?;
-        zip.write_all(data)
-            .map_err(|e| format!("{}: {name}: {e}", out.display()))?;
-    }
-    zip.finish()
-        .map_err(|e| format!("{}: {e}", out.display()))?;
-    Ok(())
+    let bytes = archive_bytes(out, entries)?;
+    crate::master::files::write_atomic(out, &bytes, false)
 }
 
 /// Packages the library at `lib` into the FMU `out`.
@@ -106,14 +146,23 @@ pub fn write_fmu(lib: &Path, out: &Path) -> Result<(), String> {
 
 /// Packages the library `so` (its bytes) into the FMU `out`.
 pub fn write_fmu_bytes(so: &[u8], out: &Path) -> Result<(), String> {
-    let xml = MODEL_DESCRIPTION;
-    let html = DOCUMENTATION;
-    write_archive(
-        out,
+    let bytes = fmu_bytes(so, out)?;
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    crate::master::files::write_atomic(out, &bytes, false)
+}
+
+/// The bytes of `Arm26.fmu` with the library `so` as `binaries/linux64/Arm26.so` (`what`
+/// names it in errors).
+pub fn fmu_bytes(so: &[u8], what: &Path) -> Result<Vec<u8>, String> {
+    archive_bytes(
+        what,
         &[
-            ("modelDescription.xml", xml.as_bytes()),
+            ("modelDescription.xml", MODEL_DESCRIPTION.as_bytes()),
             ("binaries/linux64/Arm26.so", so),
-            ("documentation/index.html", html.as_bytes()),
+            ("documentation/index.html", DOCUMENTATION.as_bytes()),
         ],
     )
 }
@@ -251,6 +300,11 @@ impl Cdylib<'_> {
         package: "arm26-fmu",
         lib: "arm26",
     };
+    /// The Controller FMU binary (`crates/controller-fmu`).
+    pub const CONTROLLER: Cdylib<'static> = Cdylib::Package {
+        package: "controller-fmu",
+        lib: "controller",
+    };
     /// The Exoskeleton FMU binary (the source of the `exo_fmu` example).
     pub const EXOSKELETON: Cdylib<'static> = Cdylib::Standalone {
         name: "exo_fmu",
@@ -294,11 +348,19 @@ pub const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
 
 impl CrossBuild {
     /// Cross builds of `workspace` into `target_dir`, with `$CARGO` (else `cargo`).
+    /// A relative `target_dir` is taken from the current directory (the builds run in
+    /// the target directory itself, where a relative path would mean another folder).
     pub fn new(workspace: &Path, target_dir: &Path) -> CrossBuild {
+        let target_dir = if target_dir.is_absolute() {
+            target_dir.to_path_buf()
+        } else {
+            std::env::current_dir()
+                .map_or_else(|_| target_dir.to_path_buf(), |d| d.join(target_dir))
+        };
         CrossBuild {
             cargo: std::env::var_os("CARGO").map_or_else(|| PathBuf::from("cargo"), PathBuf::from),
             workspace: workspace.to_path_buf(),
-            target_dir: target_dir.to_path_buf(),
+            target_dir,
         }
     }
 
@@ -504,18 +566,39 @@ pub fn write_fmu_with(
     binaries: &[(Platform, Vec<u8>)],
     out: &Path,
 ) -> Result<(), String> {
-    let names: Vec<String> = binaries
-        .iter()
-        .map(|(p, _)| p.entry(model_identifier))
-        .collect();
-    let mut entries: Vec<(&str, &[u8])> = files.to_vec();
-    entries.extend(
-        names
+    write_archive(
+        out,
+        &fmu_entries(model_identifier, files, binaries).borrowed(),
+    )
+}
+
+/// The entries of an FMU: `files`, then each binary at its platform's place.
+struct Entries(Vec<(String, Vec<u8>)>);
+
+impl Entries {
+    fn borrowed(&self) -> Vec<(&str, &[u8])> {
+        self.0
             .iter()
-            .zip(binaries)
-            .map(|(n, (_, b))| (n.as_str(), b.as_slice())),
+            .map(|(n, b)| (n.as_str(), b.as_slice()))
+            .collect()
+    }
+}
+
+fn fmu_entries(
+    model_identifier: &str,
+    files: &[(&str, &[u8])],
+    binaries: &[(Platform, Vec<u8>)],
+) -> Entries {
+    let mut entries: Vec<(String, Vec<u8>)> = files
+        .iter()
+        .map(|(n, b)| ((*n).to_owned(), b.to_vec()))
+        .collect();
+    entries.extend(
+        binaries
+            .iter()
+            .map(|(p, b)| (p.entry(model_identifier), b.clone())),
     );
-    write_archive(out, &entries)
+    Entries(entries)
 }
 
 /// Packages `Arm26.fmu` (`out`) with a binary for each platform of `binaries`.
@@ -531,9 +614,105 @@ pub fn write_fmu_platforms(binaries: &[(Platform, Vec<u8>)], out: &Path) -> Resu
     )
 }
 
+/// Packages `Controller.fmu` (`out`): its committed description, a binary for each
+/// platform of `binaries` and `resources` (name inside `resources/`, bytes; a name with a
+/// folder, `..` or a backslash is refused).
+pub fn write_controller_fmu(
+    binaries: &[(Platform, Vec<u8>)],
+    resources: &[(&str, &[u8])],
+    out: &Path,
+) -> Result<(), String> {
+    let bytes = controller_fmu_bytes(binaries, resources, out)?;
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    crate::master::files::write_atomic(out, &bytes, false)
+}
+
+/// The bytes of `Controller.fmu` ([`write_controller_fmu`]; `what` names it in errors).
+pub fn controller_fmu_bytes(
+    binaries: &[(Platform, Vec<u8>)],
+    resources: &[(&str, &[u8])],
+    what: &Path,
+) -> Result<Vec<u8>, String> {
+    let names = resources
+        .iter()
+        .map(|(name, _)| {
+            let plain = !name.is_empty()
+                && *name != "."
+                && *name != ".."
+                && !name.contains(['/', '\\', '\0']);
+            if plain {
+                Ok(format!("resources/{name}"))
+            } else {
+                Err(format!(
+                    "Controller.fmu: resource name {name:?} must be a plain file name"
+                ))
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut files: Vec<(&str, &[u8])> = vec![(
+        "modelDescription.xml",
+        CONTROLLER_MODEL_DESCRIPTION.as_bytes(),
+    )];
+    files.extend(
+        names
+            .iter()
+            .zip(resources)
+            .map(|(n, (_, b))| (n.as_str(), *b)),
+    );
+    archive_bytes(
+        what,
+        &fmu_entries(CONTROLLER_MODEL_IDENTIFIER, &files, binaries).borrowed(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn controller_fmu_holds_description_binary_and_resources() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let out = dir.path().join("sub").join("Controller.fmu");
+        write_controller_fmu(
+            &[(Platform::Linux64, b"not a library".to_vec())],
+            &[("reference.csv", b"time\n")],
+            &out,
+        )
+        .expect("written");
+        let file = std::fs::File::open(&out).expect("open");
+        let mut zip = zip::ZipArchive::new(file).expect("a zip");
+        let mut names: Vec<String> = zip.file_names().map(str::to_owned).collect();
+        names.sort();
+        assert_eq!(
+            names,
+            [
+                "binaries/linux64/Controller.so",
+                "modelDescription.xml",
+                "resources/reference.csv"
+            ]
+        );
+        let mut xml = String::new();
+        std::io::Read::read_to_string(
+            &mut zip.by_name("modelDescription.xml").expect("entry"),
+            &mut xml,
+        )
+        .expect("read");
+        assert_eq!(xml, CONTROLLER_MODEL_DESCRIPTION);
+        assert!(controller_guid().expect("guid").starts_with('{'));
+        // no temporary file is left beside it
+        let left: Vec<_> = std::fs::read_dir(out.parent().expect("dir"))
+            .expect("list")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
+        assert_eq!(left.len(), 1, "{left:?}");
+        for bad in ["../x.csv", "a/b.csv", "", ".."] {
+            let e = write_controller_fmu(&[], &[(bad, b"")], &out).expect_err(bad);
+            assert!(e.contains(&format!("{bad:?}")), "{e}");
+        }
+    }
 
     #[test]
     fn platform_folders_and_targets() {
