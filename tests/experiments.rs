@@ -254,3 +254,64 @@ fn table1_is_zero_when_the_targets_are_the_model_itself() {
     );
     assert!(table.contains("| sum of all cases |"));
 }
+
+/// The geometry outputs agree with the angles and the segment lengths, and the animation
+/// of a recorded run draws them.
+#[test]
+fn the_recorded_geometry_is_the_arm_and_animates() {
+    let fmu = common::load_fmu();
+    let r = experiments::reproduce_with_geometry(&fmu, &params(), "reference", &mut |_| {})
+        .unwrap_or_else(|e| panic!("{e}"));
+    let t = &r.run("reference").expect("reference").trace;
+    let col = |n: &str| t.column(n).unwrap_or_else(|| panic!("{n}"));
+    let (sx, sz) = (col("shoulder.position_x"), col("shoulder.position_z"));
+    let (ex, ez) = (col("elbow.position_x"), col("elbow.position_z"));
+    let (wx, wz) = (col("wrist.position_x"), col("wrist.position_z"));
+    let theta = col("elbow.angle");
+    let (l1, l2) = {
+        let mut inst = fmu.instantiate("lengths", false, false).expect("instance");
+        inst.setup_experiment(None, 0.0, None).expect("setup");
+        inst.enter_initialization_mode().expect("init");
+        let vrs = [
+            fmu.real("upper_arm.length").expect("vr"),
+            fmu.real("forearm.length").expect("vr"),
+        ];
+        let mut l = [0.0; 2];
+        inst.get_real(&vrs, &mut l).expect("lengths");
+        (l[0], l[1])
+    };
+    for k in (0..t.time.len()).step_by(50) {
+        let upper = [ex[k] - sx[k], ez[k] - sz[k]];
+        let fore = [wx[k] - ex[k], wz[k] - ez[k]];
+        let len = |v: [f64; 2]| v[0].hypot(v[1]);
+        assert!(
+            (len(upper) - l1).abs() < 1e-12,
+            "upper arm at {}",
+            t.time[k]
+        );
+        assert!((len(fore) - l2).abs() < 1e-12, "forearm at {}", t.time[k]);
+        // the elbow angle is the angle between the segments, flexion positive
+        let cross = upper[0] * fore[1] - upper[1] * fore[0];
+        let dot = upper[0] * fore[0] + upper[1] * fore[1];
+        let angle = cross.atan2(dot);
+        assert!(
+            (angle - theta[k]).abs() < 1e-9,
+            "t = {}: {angle} from the positions vs {} rad",
+            t.time[k],
+            theta[k]
+        );
+    }
+    // the shoulder stays put; the flexor's insertion moves with the forearm
+    assert!(sx.iter().all(|x| *x == sx[0]) && sz.iter().all(|z| *z == sz[0]));
+    let ins = col("Elbow_flexor.insertion_x");
+    assert!(ins.iter().any(|x| (x - ins[0]).abs() > 0.01));
+    let svg = arm26::master::output::animation::svg(t, "reference").expect("animation");
+    assert_eq!(svg.matches("<polyline").count(), 8);
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("animation_reference.svg");
+    std::fs::write(&out, &svg).expect("write the animation");
+    // the experiments without the geometry do not record it, and say so when animated
+    let plain = &report().run("reference").expect("reference").trace;
+    assert!(plain.column("wrist.position_x").is_none());
+    let e = arm26::master::output::animation::svg(plain, "x").unwrap_err();
+    assert!(e.contains("no column"), "{e}");
+}

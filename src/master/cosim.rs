@@ -87,6 +87,22 @@ pub fn recorded_outputs() -> Vec<String> {
     v
 }
 
+/// The geometry a run records with [`RunSpec::record_geometry`] (after the
+/// [`recorded_outputs`]): the joint centres, the wrist and every muscle path's points, what
+/// the animation draws (`crate::master::output::animation`).
+pub fn geometry_outputs() -> Vec<String> {
+    let mut v = Vec::new();
+    for p in ["shoulder.position", "elbow.position", "wrist.position"] {
+        v.extend([format!("{p}_x"), format!("{p}_z")]);
+    }
+    for m in MUSCLE_NAMES {
+        for p in ["origin", "ellipse1.point", "ellipse2.point", "insertion"] {
+            v.extend([format!("{m}.{p}_x"), format!("{m}.{p}_z")]);
+        }
+    }
+    v
+}
+
 /// Reference fibre lengths and velocities λ, λ̇ on the uniform grid (from an unperturbed run).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SpindleReference {
@@ -151,6 +167,9 @@ pub struct RunSpec {
     /// fmi2DoStep(t_k, dt), as a fixed-step FMI tool calls it. `false` (the experiments): a
     /// communication point on every switching time too, steps between adjacent points.
     pub fixed_grid: bool,
+    /// Record the [`geometry_outputs`] too (62 more columns; `reproduce` does, for the
+    /// animations; the calibration's many runs do not).
+    pub record_geometry: bool,
 }
 
 /// What a run produced.
@@ -177,6 +196,7 @@ struct Vrs {
     muscles_active: u32,
     initial_angle: u32,
     outputs: Vec<u32>,
+    geometry: Vec<u32>,
     l_ce: Vec<u32>,
     v_ce: Vec<u32>,
     l_opt: Vec<u32>,
@@ -201,6 +221,10 @@ impl Vrs {
             )?,
             initial_angle: fmu.real("elbow.initial_angle")?,
             outputs: recorded_outputs()
+                .iter()
+                .map(|n| fmu.real(n))
+                .collect::<Result<Vec<_>, _>>()?,
+            geometry: geometry_outputs()
                 .iter()
                 .map(|n| fmu.real(n))
                 .collect::<Result<Vec<_>, _>>()?,
@@ -280,6 +304,9 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
     }
     let points = communication_points(spec.duration, spec.dt, &events);
     let mut names: Vec<String> = recorded_outputs();
+    if spec.record_geometry {
+        names.extend(geometry_outputs());
+    }
     names.push("elbow.external_torque".into());
     for m in MUSCLE_NAMES {
         names.push(format!("u_open.{m}"));
@@ -299,6 +326,7 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
         .collect();
     let mut trace = Trace::new(&spec.name, names).with_units(units);
     let mut out = vec![0.0; v.outputs.len()];
+    let mut geometry = vec![0.0; v.geometry.len()];
     let mut spindle = SpindleReference::default();
     let (mut grid_torque, mut grid_angle, mut grid_velocity) = (Vec::new(), Vec::new(), Vec::new());
     let mut closed = [0.0; N_MUSCLES];
@@ -346,6 +374,10 @@ pub fn run(fmu: &Arc<Fmu>, spec: &RunSpec) -> Result<RunResult, MasterError> {
             .map_or(0.0, |i| i.torque);
         let tau = spec.constant_torque + pulse + tau_drive;
         let mut row = out.clone();
+        if spec.record_geometry {
+            inst.get_real(&v.geometry, &mut geometry)?;
+            row.extend_from_slice(&geometry);
+        }
         row.push(tau);
         row.extend_from_slice(&open);
         row.extend_from_slice(&closed);

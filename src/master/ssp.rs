@@ -615,6 +615,7 @@ impl Setting {
         let p = &self.params;
         RunSpec {
             fixed_grid: true,
+            record_geometry: false,
             reflex: closed.then(|| (self.gains, self.reference.clone())),
             ..movement_spec(p, &p.flexion, self.open, name)
         }

@@ -252,6 +252,7 @@ pub fn movement_spec(p: &ControlParams, m: &Movement, open: Triphasic, name: &st
         duration: p.duration,
         dt: p.dt,
         fixed_grid: false,
+        record_geometry: false,
     }
 }
 

@@ -68,7 +68,7 @@ pub fn svg(trace: &Trace, title: &str) -> Result<String, String> {
     for c in required_columns() {
         if trace.column(&c).is_none() {
             return Err(format!(
-                "run {}: no column {c:?} (record the FMU's position outputs)",
+                "run {}: no column {c:?} (a run of `arm26 reproduce` records the geometry; the calibration's runs do not)",
                 trace.name
             ));
         }
@@ -335,6 +335,16 @@ mod tests {
             })
             .count();
         assert!((2..=4).contains(&moving), "{moving} frames with an arrow");
+    }
+
+    #[test]
+    fn every_run_records_what_an_animation_needs() {
+        let mut recorded = crate::master::cosim::recorded_outputs();
+        recorded.extend(crate::master::cosim::geometry_outputs());
+        recorded.push("elbow.external_torque".into());
+        for c in required_columns() {
+            assert!(recorded.contains(&c), "{c} is not recorded");
+        }
     }
 
     #[test]

@@ -437,3 +437,32 @@ pub fn write_all(r: &Report, dir: &Path) -> Result<Vec<String>, FigureError> {
     }
     Ok(written)
 }
+
+/// The run animated for each experiment group: (run, title).
+pub const ANIMATED: [(&str, &str); 3] = [
+    ("reference", "reference flexion, open loop"),
+    (
+        "static_inertia_plus_closed_50ms",
+        "inertia +, closed loop (50 ms)",
+    ),
+    (
+        "dynamic_flexion_against_closed_50ms",
+        "flexion, pulse against it, closed loop (50 ms)",
+    ),
+];
+
+/// Writes `animation_<run>.svg` into `dir` for each run of [`ANIMATED`] the report has
+/// (runs recorded with their geometry); returns the file names written.
+pub fn write_animations(r: &Report, dir: &Path) -> Result<Vec<String>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let mut written = Vec::new();
+    for (run, title) in ANIMATED {
+        let Some(x) = r.run(run) else { continue };
+        let svg = crate::master::output::animation::svg(&x.trace, title)?;
+        let name = format!("animation_{run}.svg");
+        let path = dir.join(&name);
+        std::fs::write(&path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        written.push(name);
+    }
+    Ok(written)
+}

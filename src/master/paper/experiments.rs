@@ -74,11 +74,15 @@ pub fn catalogue() -> Vec<(&'static str, &'static str)> {
 struct Ctx<'a> {
     fmu: &'a Arc<Fmu>,
     p: &'a ControlParams,
+    geometry: bool,
 }
 
 impl Ctx<'_> {
     fn spec(&self, name: &str, m: &Movement, open: Triphasic) -> RunSpec {
-        crate::master::calibration::open_loop_fit::movement_spec(self.p, m, open, name)
+        RunSpec {
+            record_geometry: self.geometry,
+            ..crate::master::calibration::open_loop_fit::movement_spec(self.p, m, open, name)
+        }
     }
 
     fn joint_pd(&self) -> JointPd {
@@ -132,10 +136,31 @@ fn checks(name: &str, m: &Movement, open: &Triphasic) -> Vec<StructureCheck> {
 }
 
 /// Runs `which` ("reference", "static", "dynamic" or "all"); `progress` gets each run's name.
+/// The runs do not record the geometry ([`reproduce_with_geometry`] does).
 pub fn reproduce(
     fmu: &Arc<Fmu>,
     p: &ControlParams,
     which: &str,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Report, MasterError> {
+    run_all(fmu, p, which, false, progress)
+}
+
+/// [`reproduce`] with every run recording the arm's geometry too (for the animations).
+pub fn reproduce_with_geometry(
+    fmu: &Arc<Fmu>,
+    p: &ControlParams,
+    which: &str,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Report, MasterError> {
+    run_all(fmu, p, which, true, progress)
+}
+
+fn run_all(
+    fmu: &Arc<Fmu>,
+    p: &ControlParams,
+    which: &str,
+    geometry: bool,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Report, MasterError> {
     p.check().map_err(MasterError::Config)?;
@@ -144,7 +169,7 @@ pub fn reproduce(
             "unknown experiment {which:?}; `arm26 list` shows them"
         )));
     }
-    let ctx = Ctx { fmu, p };
+    let ctx = Ctx { fmu, p, geometry };
     let mut report = Report::default();
     let sign = (p.flexion.end_deg - p.flexion.start_deg).signum();
     // reference flexion: the open loop alone (its fibre lengths are the reflex reference)
