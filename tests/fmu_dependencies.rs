@@ -286,7 +286,6 @@ const SLIDING: [&str; 4] = [
 /// union over the settings tried): none moves an output undeclared, and every declared one
 /// moves it in some setting (the [`SLIDING`] outputs: may over-approximate).
 #[track_caller]
-
 fn assert_declared(d: &Declared, what: &str, declared: &Deps, derived: &[Deps]) {
     let all = union(derived);
     assert_eq!(
