@@ -5,7 +5,7 @@
 //! kept, temporary folders removed), SIGKILL during a run (the earlier result kept, the
 //! staging folder left marked incomplete and removed by the next run), bad parameter
 //! files, options and grids refused naming the value, and a run from another directory
-//! with the built-in control setting.
+//! with the built-in control setting; `animate` on any run, never over a file of the user's.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -351,4 +351,68 @@ fn a_failing_run_is_named_and_leaves_no_folder() {
         text(&o)
     );
     assert!(!out.exists() && hidden(&d).is_empty(), "{:?}", hidden(&d));
+}
+
+#[test]
+fn animate_draws_any_run_and_never_replaces_a_file_of_yours() {
+    let d = scratch("animate");
+    let out = d.join("out");
+    let o = run(&d, &["run", "reference", "--out", &out.to_string_lossy()]);
+    assert!(o.status.success(), "{}", text(&o));
+    // the run's group animation, embedded in the page
+    let group = std::fs::read_to_string(out.join("figures/animation_reference.svg"))
+        .expect("reproduce writes the group's animation");
+    assert!(group.starts_with("<svg") && group.contains("<animate"));
+    let page = std::fs::read_to_string(out.join("index.html")).expect("index.html");
+    assert!(page.contains("<h2>The arm animated</h2>"));
+    assert!(page.contains("src=\"data:image/svg+xml;base64,"));
+    // any run CSV, beside it by default; a second time replaces its own animation
+    let csv = out.join("runs/reference.csv");
+    let csv_s = csv.to_string_lossy().into_owned();
+    for _ in 0..2 {
+        let o = run(&d, &["animate", &csv_s, "--title", "again"]);
+        assert!(o.status.success(), "{}", text(&o));
+    }
+    let svg = std::fs::read_to_string(out.join("runs/reference.svg")).expect("beside the CSV");
+    assert!(svg.contains("<animate") && svg.contains(">again</text>"));
+    // a file of the user's, the CSV itself: refused by name, untouched
+    let mine = d.join("mine.svg");
+    std::fs::write(&mine, "<svg>my drawing</svg>").expect("mine");
+    let before = std::fs::read(&csv).expect("csv");
+    for target in [&mine, &csv] {
+        let t = target.to_string_lossy().into_owned();
+        let o = run(&d, &["animate", &csv_s, "--out", &t]);
+        assert!(!o.status.success());
+        assert!(text(&o).contains(&format!("{t} exists")), "{}", text(&o));
+    }
+    assert_eq!(
+        std::fs::read_to_string(&mine).expect("mine"),
+        "<svg>my drawing</svg>"
+    );
+    assert_eq!(std::fs::read(&csv).expect("csv"), before);
+    // bad CSVs: the line and column, or the missing column, named; nothing written
+    for (body, want) in [
+        (
+            "time [s],elbow.angle [rad]\n0,1\n0.1,abc\n",
+            "line 3, column 2: \"abc\"",
+        ),
+        (
+            "time [s],elbow.angle [rad]\n0,1\n0.1,2\n",
+            "no column \"shoulder.position_x\"",
+        ),
+        ("angle\n1\n", "the first column must be `time`"),
+    ] {
+        let bad = d.join("bad.csv");
+        std::fs::write(&bad, body).expect("bad");
+        let o = run(&d, &["animate", &bad.to_string_lossy()]);
+        assert!(!o.status.success());
+        assert!(text(&o).contains(want), "{want}: {}", text(&o));
+        assert!(!d.join("bad.svg").exists());
+    }
+    let o = run(&d, &["animate", &d.join("none.csv").to_string_lossy()]);
+    assert!(
+        !o.status.success() && text(&o).contains("none.csv"),
+        "{}",
+        text(&o)
+    );
 }

@@ -15,9 +15,11 @@
 //! World x (anterior) points right and z (superior) up. Frames every 20 ms of the run,
 //! played 4× slower than real time, looping.
 
+use crate::master::files;
 use crate::master::trace::Trace;
 use crate::model::MUSCLE_NAMES;
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 /// Time between frames, in run time [s].
 pub const FRAME: f64 = 0.02;
@@ -27,6 +29,45 @@ pub const SLOWDOWN: f64 = 4.0;
 pub const ARROW_PER_NM: f64 = 0.04;
 
 const SIZE: f64 = 640.0;
+
+/// The attribute on the root element that marks a file as one of these animations: an
+/// existing file is replaced by [`write_file`] only if it carries it.
+const MARK: &str = "data-arm26=\"animation\"";
+
+/// Largest run CSV [`write_file`] reads [bytes] (a 10 s run at 1 ms with its geometry is
+/// about 25 MB).
+pub const CSV_CAP: u64 = 1 << 30;
+
+/// `arm26 animate`: reads the run CSV `csv` (as `arm26 reproduce` writes it into `runs/`)
+/// and writes its animation to `out` (default: beside it, `.svg` for `.csv`), atomically.
+/// Refuses to replace a file that is not an animation of this program (the CSV itself
+/// included); returns the path written.
+pub fn write_file(csv: &Path, out: Option<&Path>, title: Option<&str>) -> Result<PathBuf, String> {
+    let out = match out {
+        Some(o) => o.to_path_buf(),
+        None => csv.with_extension("svg"),
+    };
+    if out.exists() {
+        let ours = std::fs::read(&out).is_ok_and(|b| {
+            let head = &b[..b.len().min(512)];
+            String::from_utf8_lossy(head).contains(MARK)
+        });
+        if !ours || out.canonicalize().ok() == csv.canonicalize().ok() {
+            return Err(format!(
+                "{} exists and is not an animation written by arm26; not replaced (give --out)",
+                out.display()
+            ));
+        }
+    }
+    let text = files::read_capped(csv, CSV_CAP)?;
+    let name = csv
+        .file_stem()
+        .map_or_else(|| "run".to_owned(), |s| s.to_string_lossy().into_owned());
+    let trace = Trace::from_csv(&name, &text).map_err(|e| format!("{}: {e}", csv.display()))?;
+    let svg = svg(&trace, title.unwrap_or(&name)).map_err(|e| format!("{}: {e}", csv.display()))?;
+    files::write_atomic(&out, svg.as_bytes(), false)?;
+    Ok(out)
+}
 
 /// The columns an animation needs (besides `time`).
 pub fn required_columns() -> Vec<String> {
@@ -125,7 +166,7 @@ pub fn svg(trace: &Trace, title: &str) -> Result<String, String> {
     let mut s = String::new();
     let _ = write!(
         s,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{SIZE}\" height=\"{SIZE}\" viewBox=\"0 0 {SIZE} {SIZE}\" font-family=\"DejaVu Sans, Verdana, sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"12\" y=\"24\" font-size=\"16\">{}</text>\n",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{SIZE}\" height=\"{SIZE}\" viewBox=\"0 0 {SIZE} {SIZE}\" {MARK} font-family=\"DejaVu Sans, Verdana, sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"12\" y=\"24\" font-size=\"16\">{}</text>\n",
         crate::master::output::report_html::escape(title)
     );
     // the segments

@@ -452,8 +452,8 @@ pub const ANIMATED: [(&str, &str); 3] = [
 ];
 
 /// Writes `animation_<run>.svg` into `dir` for each run of [`ANIMATED`] the report has
-/// (runs recorded with their geometry); returns the file names written.
-pub fn write_animations(r: &Report, dir: &Path) -> Result<Vec<String>, String> {
+/// (runs recorded with their geometry); returns the file names written with their titles.
+pub fn write_animations(r: &Report, dir: &Path) -> Result<Vec<(String, String)>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let mut written = Vec::new();
     for (run, title) in ANIMATED {
@@ -462,7 +462,7 @@ pub fn write_animations(r: &Report, dir: &Path) -> Result<Vec<String>, String> {
         let name = format!("animation_{run}.svg");
         let path = dir.join(&name);
         std::fs::write(&path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        written.push(name);
+        written.push((name, title.to_owned()));
     }
     Ok(written)
 }

@@ -1,7 +1,7 @@
 //! `index.html` of `arm26 reproduce`: one self-contained page — nothing is fetched, the
 //! figures are embedded as `data:` URIs — with the provenance block, the structure checks
-//! of the open loops, the findings with their classes and margins, every figure, and the
-//! criteria of every run (each run's CSV linked beside it, relative to the page).
+//! of the open loops, the findings with their classes and margins, every figure, the
+//! animations of the arm (SVG, embedded as `data:` URIs too), and the criteria of every run (each run's CSV linked beside it, relative to the page).
 //!
 //! A few lines of inline script check the page itself once it has loaded: every image
 //! decoded (non-zero natural size), and no script error or `console.error`. They write the
@@ -14,6 +14,7 @@ use crate::master::paper::experiments::Report;
 use crate::master::paper::findings::Class;
 use crate::master::paper::structure;
 use std::fmt::Write as _;
+use std::path::Path;
 
 /// One embedded figure: file stem (e.g. `fig3_stimulation`) and its PNG bytes.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +23,55 @@ pub struct Figure {
     pub stem: String,
     /// The PNG file's bytes.
     pub png: Vec<u8>,
+}
+
+/// One embedded animation: its file name in `figures/` (e.g.
+/// `animation_reference.svg`), its caption and the SVG's bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Animation {
+    /// The file name in `figures/`.
+    pub file: String,
+    /// What it shows.
+    pub caption: String,
+    /// The SVG file's bytes.
+    pub svg: Vec<u8>,
+}
+
+/// Writes `dir/index.html`, embedding the figures `dir/figures/<stem>.png` of `stems` and
+/// the animations `dir/figures/<file>` of `animations` (file, caption).
+pub fn write(
+    dir: &Path,
+    r: &Report,
+    provenance: &Provenance,
+    stems: &[String],
+    animations: &[(String, String)],
+) -> Result<(), String> {
+    let read = |name: &str| {
+        let path = dir.join("figures").join(name);
+        std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+    };
+    let figures = stems
+        .iter()
+        .map(|stem| {
+            Ok(Figure {
+                stem: stem.clone(),
+                png: read(&format!("{stem}.png"))?,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let animations = animations
+        .iter()
+        .map(|(file, caption)| {
+            Ok(Animation {
+                file: file.clone(),
+                caption: caption.clone(),
+                svg: read(file)?,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let path = dir.join("index.html");
+    std::fs::write(&path, page(r, provenance, &figures, &animations))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// `bytes` in standard base64 with padding (RFC 4648 §4).
@@ -89,7 +139,12 @@ fn caption(stem: &str) -> &'static str {
 }
 
 /// The page.
-pub fn page(r: &Report, provenance: &Provenance, figures: &[Figure]) -> String {
+pub fn page(
+    r: &Report,
+    provenance: &Provenance,
+    figures: &[Figure],
+    animations: &[Animation],
+) -> String {
     let mut s = String::from("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Arm26: the paper's experiments</title>\n");
     let _ = writeln!(s, "<style>{STYLE}</style>\n</head>\n<body>\n{CHECK}");
     s.push_str("<h1>Arm26: the paper's experiments through Arm26.fmu</h1>\n<p>Stollenmaier, Ilg &amp; Haeufle (2020), <em>Predicting perturbed human arm movements in a neuro-musculoskeletal model</em>, reproduced by <code>arm26 reproduce</code>.</p>\n");
@@ -178,6 +233,23 @@ pub fn page(r: &Report, provenance: &Provenance, figures: &[Figure]) -> String {
             escape(caption(&f.stem))
         );
     }
+    // animations
+    if !animations.is_empty() {
+        let _ = writeln!(
+            s,
+            "<h2>The arm animated</h2>\n<p>Shoulder, elbow and wrist; the six muscle paths through their via-ellipses, coloured by activation (pale 0, dark red 1); the external elbow torque as an arrow at the wrist. Played {}× slower than real time. <code>arm26 animate runs/NAME.csv</code> animates any run.</p>",
+            crate::master::output::animation::SLOWDOWN
+        );
+    }
+    for a in animations {
+        let _ = writeln!(
+            s,
+            "<figure id=\"{0}\"><img alt=\"{0}\" src=\"data:image/svg+xml;base64,{1}\"><figcaption>{2} (<a href=\"figures/{0}\">SVG</a>)</figcaption></figure>",
+            escape(&a.file),
+            base64(&a.svg),
+            escape(&a.caption)
+        );
+    }
     // runs
     s.push_str("<h2>Criteria of every run</h2>\n<table>\n<tr><th>run</th><th>early velocity [°/s]</th><th>dysmetria [°]</th><th>final angle [°]</th><th>feedback share [%]</th><th>flexor F_MTU rise [N]</th><th>data</th></tr>\n");
     for run in &r.runs {
@@ -251,10 +323,20 @@ mod tests {
                 stem: "fig3_stimulation".into(),
                 png: png.clone(),
             }],
+            &[Animation {
+                file: "animation_reference.svg".into(),
+                caption: "reference <flexion>".into(),
+                svg: b"<svg/>".to_vec(),
+            }],
         );
         assert!(html.starts_with("<!DOCTYPE html>"));
         assert!(html.contains(&format!("src=\"data:image/png;base64,{}\"", base64(&png))));
         assert!(html.contains("Figure 3: the triphasic open loop"));
+        assert!(html.contains(&format!(
+            "src=\"data:image/svg+xml;base64,{}\"",
+            base64(b"<svg/>")
+        )));
+        assert!(html.contains("reference &lt;flexion&gt;"));
         // the provenance is escaped, the check script is there, and nothing is fetched
         assert!(html.contains("&lt;built in&gt;") && html.contains("--out &#39;a b&#39;"));
         assert!(html.contains("dataset.imagesOk"));
