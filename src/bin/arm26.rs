@@ -57,6 +57,20 @@ enum Command {
     },
     /// Lists the experiments.
     List,
+    /// Animates a run: writes an SVG of the arm moving (both segments, the six muscle paths
+    /// through their via-ellipses coloured by activation, the external torque as an arrow,
+    /// the time) from a run CSV of `reproduce` or `run` (`<out>/runs/NAME.csv`).
+    Animate {
+        /// The run CSV.
+        csv: PathBuf,
+        /// The SVG to write; default: beside the CSV, `.svg` for `.csv`. A file that is
+        /// not an animation of this program is never replaced.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// The title drawn at the top; default: the CSV's file name.
+        #[arg(long)]
+        title: Option<String>,
+    },
     /// Sweeps the unknown assumptions (u_des, u_des,dec / u_des, robot inertia and damping,
     /// start angle, duration) in parallel under the paper's structure of the open loop,
     /// refines around the best, and scores each setting by the paper's findings; writes <out>/explore.csv, explore.md, explore_heatmap.png/.svg and
@@ -124,6 +138,10 @@ fn main() {
                 println!("{name:<10} {what}");
             }
             Ok(())
+        }
+        Command::Animate { csv, out, title } => {
+            arm26::master::output::animation::write_file(&csv, out.as_deref(), title.as_deref())
+                .map(|p| println!("wrote {}", p.display()))
         }
         Command::Reproduce { common } => run_experiments("all", &common),
         Command::Run { experiment, common } => run_experiments(&experiment, &common),
@@ -222,8 +240,8 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
         bar.inc(1);
         bar.set_message(name.to_owned());
     };
-    let rep: Report =
-        experiments::reproduce(&fmu, &params, which, &mut progress).map_err(|e| e.to_string())?;
+    let rep: Report = experiments::reproduce_with_geometry(&fmu, &params, which, &mut progress)
+        .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let control = match &common.params {
         Some(p) => p.display().to_string(),
@@ -232,7 +250,9 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
     let provenance = summary::Provenance::now(&control, &params, &fmu.description.guid);
     summary::write(&rep, run.path(), &provenance)?;
     let stems = write_figures(&rep, run.path())?;
-    write_page(&rep, &provenance, run.path(), &stems)?;
+    let animations =
+        arm26::master::output::paper_figures::write_animations(&rep, &run.path().join("figures"))?;
+    arm26::master::output::report_html::write(run.path(), &rep, &provenance, &stems, &animations)?;
     let mut table = None;
     if let Some(t) = &targets {
         let text = summary::table1(&rep, t);
@@ -265,31 +285,6 @@ fn run_experiments(which: &str, common: &Common) -> Result<(), String> {
 fn write_figures(rep: &Report, dir: &Path) -> Result<Vec<String>, String> {
     arm26::master::output::paper_figures::write_all(rep, &dir.join("figures"))
         .map_err(|e| e.to_string())
-}
-
-/// Writes `dir/index.html`, the self-contained page with the figures `stems` embedded.
-fn write_page(
-    rep: &Report,
-    provenance: &summary::Provenance,
-    dir: &Path,
-    stems: &[String],
-) -> Result<(), String> {
-    use arm26::master::output::report_html::{self, Figure};
-    let figures = stems
-        .iter()
-        .map(|stem| {
-            let path = dir.join("figures").join(format!("{stem}.png"));
-            std::fs::read(&path)
-                .map(|png| Figure {
-                    stem: stem.clone(),
-                    png,
-                })
-                .map_err(|e| format!("cannot read {}: {e}", path.display()))
-        })
-        .collect::<Result<Vec<_>, String>>()?;
-    let path = dir.join("index.html");
-    std::fs::write(&path, report_html::page(rep, provenance, &figures))
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 fn calibrate(
