@@ -7,38 +7,19 @@
 //! files, options and grids refused naming the value, and a run from another directory
 //! with the built-in control setting; `animate` on any run, never over a file of the user's.
 
+mod common;
+use common::cli::{arm26, text};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Child, Command, Output};
 use std::time::{Duration, Instant};
 
 /// A scratch folder of this test (`tag`), emptied.
 fn scratch(tag: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{tag}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(d.join("tmp")).expect("scratch");
-    d
-}
-
-/// `arm26 ARGS` with TMPDIR inside `dir` (so its unpacked FMUs can be counted).
-fn arm26(dir: &Path, args: &[&str]) -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_arm26"));
-    c.args(args)
-        .env("TMPDIR", dir.join("tmp"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    c
+    common::cli::scratch(&format!("cli-{tag}"))
 }
 
 fn run(dir: &Path, args: &[&str]) -> Output {
     arm26(dir, args).output().expect("run arm26")
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
 }
 
 /// Every file below `d` with its size, sorted (relative names).

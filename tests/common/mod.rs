@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 pub mod c_build;
+pub mod cli;
 
 use std::collections::HashMap;
 use std::path::PathBuf;

@@ -12,15 +12,26 @@
 //! margin, each finding's margin in resolutions clipped to [−1, 1]
 //! ([`Finding::scaled_margin`]), so the count decides and the margin breaks ties. The
 //! reflex gains stay as in the parameters (eq. 5 needs experimental targets).
+//!
+//! One code path for one process and for a cluster ([`crate::master::calibration::sweep`]):
+//! [`grid_plan`] (the grid's settings with stable ids), [`evaluate_item`] on every setting
+//! (in one process: [`sweep::run_items`] over all; on a cluster: one shard per job),
+//! [`refinement_plan`] from the grid's outcomes, the same again for the refinement, and
+//! [`assemble`] (rank, influence). [`explore`] is these steps in memory; `arm26 explore
+//! --plan`, `arm26 evaluate` and `arm26 explore --merge` the same steps through files
+//! ([`OutcomeRow`]: an outcome, losslessly). Each setting's evaluation is deterministic (a
+//! seeded optimiser, its own FMU instances), so neither the split into shards nor the
+//! thread schedule changes a bit of the result.
 
 use crate::master::calibration::open_loop_fit::{self, FitBudget, OpenLoopFit};
+use crate::master::calibration::sweep::{self, Item, Plan, Real};
 use crate::master::cosim::MasterError;
 use crate::master::fmu::importer::Fmu;
 use crate::master::paper::control_setting::ControlParams;
-use crate::master::paper::experiments;
-use crate::master::paper::findings::{Class, Finding};
+use crate::master::paper::experiments::{self, Report};
+use crate::master::paper::findings::{Class, Finding, Margin};
 use crate::master::paper::structure::{self, StructureCheck};
-use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 /// Number of assumptions searched.
@@ -70,7 +81,8 @@ impl Setting {
         ]
     }
 
-    fn from_values(v: [f64; N_AXES]) -> Self {
+    /// The setting of values in [`AXES`] order.
+    pub fn from_values(v: [f64; N_AXES]) -> Self {
         Self {
             u_des: v[0],
             dec_ratio: v[1],
@@ -131,6 +143,10 @@ pub struct Grid {
 /// CPU on two cores; larger sweeps belong on a cluster.
 pub const MAX_SETTINGS: usize = 10_000;
 
+/// Most settings of an `explore --plan` grid (a cluster's sweep, 2.3 · 10^7 simulations):
+/// the merge holds every row in memory (about 12 KB each).
+pub const MAX_PLAN_SETTINGS: usize = 100_000;
+
 impl Grid {
     /// The default sweep: 3 × 4 × 3 × 2 × 2 × 4 = 576 settings, where the paper leaves room:
     /// u_des 0.05–0.2; the braking co-contraction at ¼, ½, ¾ and 0.9 of it (the paper's
@@ -172,6 +188,12 @@ impl Grid {
     /// `axis=v1,v2,…` (axes as in [`AXES`]; at most [`MAX_SETTINGS`] settings in all;
     /// dec_ratio in (0, 1)). Errors name the bad item.
     pub fn with_levels(spec: &str) -> Result<Self, String> {
+        Self::with_levels_max(spec, MAX_SETTINGS)
+    }
+
+    /// [`Grid::with_levels`] with at most `max` settings (a plan for a cluster:
+    /// [`MAX_PLAN_SETTINGS`]).
+    pub fn with_levels_max(spec: &str, max: usize) -> Result<Self, String> {
         let mut g = Self::standard();
         for item in spec.split_whitespace() {
             let (axis, values) = item
@@ -200,10 +222,15 @@ impl Grid {
             g.levels[k] = v;
         }
         let n: u128 = g.levels.iter().map(|l| l.len() as u128).product();
-        if n > MAX_SETTINGS as u128 {
+        if n > max as u128 {
             let sizes: Vec<String> = g.levels.iter().map(|l| l.len().to_string()).collect();
+            let why = if max > MAX_SETTINGS {
+                "a merge holds every setting's row in memory, about 12 KB each"
+            } else {
+                "each costs an open-loop fit of three movements and 45 simulations, about 0.5 s of CPU; larger sweeps: --plan, on a cluster"
+            };
             return Err(format!(
-                "--levels {spec:?}: {} = {n} settings, more than {MAX_SETTINGS} (each costs an open-loop fit of three movements and 45 simulations, about 0.5 s of CPU)",
+                "--levels {spec:?}: {} = {n} settings, more than {max} ({why})",
                 sizes.join(" × ")
             ));
         }
@@ -280,6 +307,19 @@ pub fn evaluate(
     index: Option<[usize; N_AXES]>,
     budget: &FitBudget,
 ) -> Outcome {
+    evaluate_keeping(fmu, base, setting, index, budget, false).0
+}
+
+/// [`evaluate`], with the report of the 45 runs (their traces) when `keep` is set and the
+/// pipeline got that far.
+pub fn evaluate_keeping(
+    fmu: &Arc<Fmu>,
+    base: &ControlParams,
+    setting: Setting,
+    index: Option<[usize; N_AXES]>,
+    budget: &FitBudget,
+    keep: bool,
+) -> (Outcome, Option<Report>) {
     let mut q = setting.apply(base);
     let mut out = Outcome {
         setting,
@@ -293,6 +333,7 @@ pub fn evaluate(
         error: None,
         simulations: 0,
     };
+    let mut kept = None;
     let result = (|| -> Result<(), MasterError> {
         let fixed = q.clone();
         for m in [
@@ -306,10 +347,13 @@ pub fn evaluate(
             m.t1 = fit.t1;
             out.fits.push(fit);
         }
-        let report = experiments::reproduce(fmu, &q, "all", &mut |_| {})?;
+        let mut report = experiments::reproduce(fmu, &q, "all", &mut |_| {})?;
         out.simulations += report.runs.len();
-        out.findings = report.findings;
-        out.structure = report.structure;
+        out.findings = std::mem::take(&mut report.findings);
+        out.structure = std::mem::take(&mut report.structure);
+        if keep {
+            kept = Some(report);
+        }
         Ok(())
     })();
     out.params = q;
@@ -324,7 +368,7 @@ pub fn evaluate(
         }
         Err(e) => out.error = Some(e.to_string()),
     }
-    out
+    (out, kept)
 }
 
 /// The influence of each axis on the score: the spread (max − min) of the mean score over
@@ -491,8 +535,180 @@ pub struct Exploration {
     pub counts: (usize, usize),
 }
 
+/// Plan kind of a grid.
+pub const GRID_KIND: &str = "explore-grid";
+/// Plan kind of a refinement.
+pub const REFINE_KIND: &str = "explore-refine";
+
+/// What generates an `explore` plan: the grid, the fit's budget, the refinement.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepOptions {
+    /// The grid's levels, in [`AXES`] order.
+    pub levels: [Vec<f64>; N_AXES],
+    /// Simulations of each open-loop Bayesian optimisation.
+    pub bayes_evals: usize,
+    /// Simulations of each polishing pattern search.
+    pub polish: usize,
+    /// The optimiser's seed.
+    pub seed: u64,
+    /// Communication step of the fits [s] (None: the parameters' dt).
+    pub fit_dt: Option<f64>,
+    /// Best grid settings refined around.
+    pub refine: usize,
+}
+
+impl SweepOptions {
+    /// The options of a sweep of `grid` with `budget`, refining around `refine` settings.
+    pub fn new(grid: &Grid, budget: &FitBudget, refine: usize) -> Self {
+        Self {
+            levels: grid.levels.clone(),
+            bayes_evals: budget.bayes,
+            polish: budget.polish,
+            seed: budget.seed,
+            fit_dt: budget.grid,
+            refine,
+        }
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> Grid {
+        Grid {
+            levels: self.levels.clone(),
+        }
+    }
+
+    /// The fit's budget.
+    pub fn budget(&self) -> FitBudget {
+        FitBudget {
+            bayes: self.bayes_evals,
+            polish: self.polish,
+            seed: self.seed,
+            grid: self.fit_dt,
+        }
+    }
+}
+
+/// One setting of an `explore` plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SettingItem {
+    /// Stable id (grid: 0, 1, …; refinement: from the grid's count on).
+    pub id: u64,
+    /// The setting's values in [`AXES`] order.
+    pub values: [f64; N_AXES],
+    /// Level index on each axis (None for a refinement setting).
+    pub index: Option<[usize; N_AXES]>,
+}
+
+impl Item for SettingItem {
+    fn id(&self) -> u64 {
+        self.id
+    }
+}
+
+/// An `explore` plan (grid or refinement).
+pub type ExplorePlan = Plan<SweepOptions, SettingItem>;
+
+/// The grid's plan: every setting of the grid, ids in [`Grid::settings`] order. Refuses an
+/// empty grid.
+pub fn grid_plan(options: &SweepOptions, control_hash: &str) -> Result<ExplorePlan, String> {
+    let grid = options.grid();
+    if grid.is_empty() {
+        return Err("explore: the grid has no setting".into());
+    }
+    let items = grid
+        .settings()
+        .into_iter()
+        .enumerate()
+        .map(|(k, (i, s))| SettingItem {
+            id: k as u64,
+            values: s.values(),
+            index: Some(i),
+        })
+        .collect();
+    Plan::new(GRID_KIND, options.clone(), control_hash, None, 0, items)
+}
+
+/// The refinement's plan from the grid's outcomes (in the grid plan's order): the settings
+/// half-way to the neighbouring levels around the `refine` best grid points, each once and
+/// none on the grid; ids from the grid's count on.
+pub fn refinement_plan(grid: &ExplorePlan, outcomes: &[Outcome]) -> Result<ExplorePlan, String> {
+    let options = &grid.header.options;
+    let g = options.grid();
+    let mut order: Vec<usize> = (0..outcomes.len()).collect();
+    order.sort_by(|&a, &b| outcomes[b].score.total_cmp(&outcomes[a].score));
+    let seeds: Vec<(Setting, [usize; N_AXES])> = order
+        .iter()
+        .take(options.refine)
+        .filter_map(|&k| outcomes[k].index.map(|i| (outcomes[k].setting, i)))
+        .collect();
+    // neighbours of different seeds can coincide, or fall on the grid: each runs once
+    let mut extra: Vec<Setting> = Vec::new();
+    for s in seeds.iter().flat_map(|(s, i)| neighbours(&g, s, *i)) {
+        let known = |o: &Setting| o.values() == s.values();
+        if !extra.iter().any(known) && !outcomes.iter().any(|o| known(&o.setting)) {
+            extra.push(s);
+        }
+    }
+    let first = grid.header.count;
+    let items = extra
+        .iter()
+        .enumerate()
+        .map(|(k, s)| SettingItem {
+            id: first + k as u64,
+            values: s.values(),
+            index: None,
+        })
+        .collect();
+    Plan::new(
+        REFINE_KIND,
+        options.clone(),
+        &grid.header.control_hash,
+        Some(grid.header.hash.clone()),
+        first,
+        items,
+    )
+}
+
+/// Runs the whole pipeline for one setting of a plan ([`evaluate_keeping`]).
+pub fn evaluate_item(
+    fmu: &Arc<Fmu>,
+    base: &ControlParams,
+    item: &SettingItem,
+    budget: &FitBudget,
+    keep: bool,
+) -> (Outcome, Option<Report>) {
+    evaluate_keeping(
+        fmu,
+        base,
+        Setting::from_values(item.values),
+        item.index,
+        budget,
+        keep,
+    )
+}
+
+/// The grid's and the refinement's outcomes (each in its plan's order), ranked best first
+/// (a stable sort: ties keep the plan order), with the influence of each axis on the grid.
+pub fn assemble(grid: &Grid, grid_outcomes: Vec<Outcome>, refined: Vec<Outcome>) -> Exploration {
+    let influence = influence(grid, &grid_outcomes);
+    let counts = (grid_outcomes.len(), refined.len());
+    let mut outcomes = grid_outcomes;
+    outcomes.extend(refined);
+    outcomes.sort_by(|a, b| b.score.total_cmp(&a.score));
+    Exploration {
+        grid: grid.clone(),
+        ranked: outcomes,
+        influence,
+        counts,
+    }
+}
+
 /// Sweeps `grid` in parallel, then refines around the `refine` best grid points;
-/// `progress` is called after every setting with (done, total).
+/// `progress` is called after every setting with (done, total). The plan, every setting
+/// of it, the merge: what `arm26 explore --plan`, `arm26 evaluate` and `arm26 explore
+/// --merge` do through files.
 pub fn explore(
     fmu: &Arc<Fmu>,
     base: &ControlParams,
@@ -502,60 +718,273 @@ pub fn explore(
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Exploration, MasterError> {
     base.check().map_err(MasterError::Config)?;
-    if grid.is_empty() {
-        return Err(MasterError::Config(
-            "explore: the grid has no setting".into(),
-        ));
-    }
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let total = grid.len();
-    let tick = |t: usize| {
-        let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-        progress(n, t);
+    let options = SweepOptions::new(grid, budget, refine);
+    let hash = sweep::hash_of(base).map_err(MasterError::Config)?;
+    let plan = grid_plan(&options, &hash).map_err(MasterError::Config)?;
+    let run = |plan: &ExplorePlan| -> Vec<Outcome> {
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let total = plan.items.len();
+        sweep::run_items(
+            &plan.items,
+            &|it: &SettingItem| evaluate_item(fmu, base, it, budget, false).0,
+            &|_, _| {
+                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                progress(n, total);
+            },
+        )
     };
-    let mut outcomes: Vec<Outcome> = grid
-        .settings()
-        .into_par_iter()
-        .map(|(i, s)| {
-            let o = evaluate(fmu, base, s, Some(i), budget);
-            tick(total);
-            o
-        })
-        .collect();
-    let influence = influence(grid, &outcomes);
-    let mut order: Vec<usize> = (0..outcomes.len()).collect();
-    order.sort_by(|&a, &b| outcomes[b].score.total_cmp(&outcomes[a].score));
-    let seeds: Vec<(Setting, [usize; N_AXES])> = order
-        .iter()
-        .take(refine)
-        .filter_map(|&k| outcomes[k].index.map(|i| (outcomes[k].setting, i)))
-        .collect();
-    // neighbours of different seeds can coincide, or fall on the grid: each runs once
-    let mut extra: Vec<Setting> = Vec::new();
-    for s in seeds.iter().flat_map(|(s, i)| neighbours(grid, s, *i)) {
-        let known = |o: &Setting| o.values() == s.values();
-        if !extra.iter().any(known) && !outcomes.iter().any(|o| known(&o.setting)) {
-            extra.push(s);
+    let on_grid = run(&plan);
+    let refinement = refinement_plan(&plan, &on_grid).map_err(MasterError::Config)?;
+    let refined = run(&refinement);
+    Ok(assemble(grid, on_grid, refined))
+}
+
+/// An [`Outcome`] as a shard stores it: every field, floats losslessly ([`Real`]).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutcomeRow {
+    /// The setting's id.
+    pub id: u64,
+    /// The setting's values in [`AXES`] order.
+    pub values: [Real; N_AXES],
+    /// Level index on each axis.
+    pub index: Option<[usize; N_AXES]>,
+    /// Score.
+    pub score: Real,
+    /// Findings that hold above resolution.
+    pub holds: usize,
+    /// The findings.
+    pub findings: Vec<FindingRow>,
+    /// The structure checks.
+    pub structure: Vec<CheckRow>,
+    /// The fitted open loops.
+    pub fits: Vec<FitRow>,
+    /// The parameters with the fitted open loops.
+    pub params: ControlParams,
+    /// Why the pipeline failed, if it did.
+    pub error: Option<String>,
+    /// Simulations run.
+    pub simulations: usize,
+}
+
+/// A [`Finding`] in a row; `class` is checked against the margins on decoding.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FindingRow {
+    /// What the paper reports.
+    pub name: String,
+    /// Its class as the shard computed it.
+    pub class: String,
+    /// The numbers behind the verdict.
+    pub detail: String,
+    /// Its margins.
+    pub margins: Vec<MarginRow>,
+    /// Its condition.
+    pub condition: Option<(bool, String)>,
+}
+
+/// A [`Margin`] in a row.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MarginRow {
+    /// What is measured.
+    pub quantity: String,
+    /// The margin.
+    pub value: Real,
+    /// Its unit.
+    pub unit: String,
+    /// Its resolution.
+    pub resolution: Real,
+}
+
+/// A [`StructureCheck`] in a row.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CheckRow {
+    /// The movement.
+    pub movement: String,
+    /// What is required.
+    pub requirement: String,
+    /// Whether it is met.
+    pub holds: bool,
+    /// The numbers behind the verdict.
+    pub detail: String,
+}
+
+/// An [`OpenLoopFit`] in a row.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitRow {
+    /// u_acc.
+    pub u_acc: Real,
+    /// t1 [s].
+    pub t1: Real,
+    /// RMS to minimum jerk [rad].
+    pub rms: Real,
+    /// RMS after the Bayesian optimisation alone [rad].
+    pub rms_bayes: Real,
+    /// Simulations (optimisation, polish).
+    pub simulations: (usize, usize),
+    /// Why it stopped.
+    pub stop: String,
+}
+
+impl sweep::Row for OutcomeRow {
+    fn id(&self) -> u64 {
+        self.id
+    }
+}
+
+impl OutcomeRow {
+    /// The row of `o`, the outcome of setting `id`.
+    pub fn of(id: u64, o: &Outcome) -> Self {
+        Self {
+            id,
+            values: sweep::reals(o.setting.values()),
+            index: o.index,
+            score: Real(o.score),
+            holds: o.holds,
+            findings: o
+                .findings
+                .iter()
+                .map(|f| FindingRow {
+                    name: f.name.clone(),
+                    class: f.class().to_string(),
+                    detail: f.detail.clone(),
+                    margins: f
+                        .margins
+                        .iter()
+                        .map(|m| MarginRow {
+                            quantity: m.quantity.clone(),
+                            value: Real(m.value),
+                            unit: m.unit.to_owned(),
+                            resolution: Real(m.resolution),
+                        })
+                        .collect(),
+                    condition: f.condition.clone(),
+                })
+                .collect(),
+            structure: o
+                .structure
+                .iter()
+                .map(|c| CheckRow {
+                    movement: c.movement.clone(),
+                    requirement: c.requirement.to_owned(),
+                    holds: c.holds,
+                    detail: c.detail.clone(),
+                })
+                .collect(),
+            fits: o
+                .fits
+                .iter()
+                .map(|f| FitRow {
+                    u_acc: Real(f.u_acc),
+                    t1: Real(f.t1),
+                    rms: Real(f.rms),
+                    rms_bayes: Real(f.rms_bayes),
+                    simulations: f.simulations,
+                    stop: f.stop.clone(),
+                })
+                .collect(),
+            params: o.params.clone(),
+            error: o.error.clone(),
+            simulations: o.simulations,
         }
     }
-    done.store(0, std::sync::atomic::Ordering::Relaxed);
-    let n_extra = extra.len();
-    let refined: Vec<Outcome> = extra
-        .into_par_iter()
-        .map(|s| {
-            let o = evaluate(fmu, base, s, None, budget);
-            tick(n_extra);
-            o
+
+    /// The outcome again; refuses a row whose classes do not follow from its margins (a
+    /// shard of another version of the findings).
+    pub fn outcome(&self) -> Result<Outcome, String> {
+        let mut findings = Vec::with_capacity(self.findings.len());
+        for f in &self.findings {
+            let margins = f
+                .margins
+                .iter()
+                .map(|m| {
+                    Ok(Margin {
+                        quantity: m.quantity.clone(),
+                        value: m.value.0,
+                        unit: sweep::intern(&m.unit)?,
+                        resolution: m.resolution.0,
+                    })
+                })
+                .collect::<Result<Vec<_>, String>>()?;
+            let finding = Finding {
+                name: f.name.clone(),
+                detail: f.detail.clone(),
+                margins,
+                condition: f.condition.clone(),
+            };
+            if finding.class().to_string() != f.class {
+                return Err(format!(
+                    "setting {}: finding {:?} is classed {:?}, its margins give {:?}",
+                    self.id,
+                    f.name,
+                    f.class,
+                    finding.class().to_string()
+                ));
+            }
+            findings.push(finding);
+        }
+        let structure = self
+            .structure
+            .iter()
+            .map(|c| {
+                Ok(StructureCheck {
+                    movement: c.movement.clone(),
+                    requirement: sweep::intern(&c.requirement)?,
+                    holds: c.holds,
+                    detail: c.detail.clone(),
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        Ok(Outcome {
+            setting: Setting::from_values(sweep::floats(self.values)),
+            index: self.index,
+            score: self.score.0,
+            holds: self.holds,
+            findings,
+            structure,
+            fits: self
+                .fits
+                .iter()
+                .map(|f| OpenLoopFit {
+                    u_acc: f.u_acc.0,
+                    t1: f.t1.0,
+                    rms: f.rms.0,
+                    rms_bayes: f.rms_bayes.0,
+                    simulations: f.simulations,
+                    stop: f.stop.clone(),
+                })
+                .collect(),
+            params: self.params.clone(),
+            error: self.error.clone(),
+            simulations: self.simulations,
         })
-        .collect();
-    outcomes.extend(refined);
-    outcomes.sort_by(|a, b| b.score.total_cmp(&a.score));
-    Ok(Exploration {
-        grid: grid.clone(),
-        ranked: outcomes,
-        influence,
-        counts: (total, n_extra),
-    })
+    }
+}
+
+/// The outcomes of `plan`'s settings from its rows (in plan order): each row's setting
+/// must be the plan's.
+pub fn outcomes_of(plan: &ExplorePlan, rows: &[OutcomeRow]) -> Result<Vec<Outcome>, String> {
+    plan.items
+        .iter()
+        .zip(rows)
+        .map(|(it, r)| {
+            let o = r.outcome()?;
+            if o.setting.values().map(f64::to_bits) != it.values.map(f64::to_bits)
+                || o.index != it.index
+            {
+                return Err(format!(
+                    "setting {}: the row's setting {:?} is not the plan's {:?}",
+                    it.id,
+                    o.setting.values(),
+                    it.values
+                ));
+            }
+            Ok(o)
+        })
+        .collect()
 }
 
 /// The ranked table as CSV: rank, the assumptions, score, whether the structure holds,
@@ -664,6 +1093,144 @@ mod tests {
         assert!(Grid::with_levels("dec_ratio=0.5,1")
             .unwrap_err()
             .contains("dec_ratio 1 must be in (0, 1)"));
+    }
+
+    fn synthetic(k: usize, score: f64) -> Outcome {
+        let p = ControlParams::builtin().expect("params");
+        let g = Grid::quick();
+        let (i, s) = g.settings()[k];
+        let margin = |v: f64| Margin::new("Δd along ↑", v, "°", 0.5);
+        Outcome {
+            setting: s,
+            index: Some(i),
+            score,
+            holds: 1,
+            findings: vec![
+                Finding::new(
+                    "a",
+                    "detail \"quoted\", ok",
+                    vec![margin(0.1 * k as f64 + 0.7)],
+                ),
+                Finding::new("b", "", vec![margin(f64::NAN), margin(-0.0)])
+                    .with_condition(false, "movement not reversed"),
+            ],
+            structure: structure::check(
+                "flexion",
+                &crate::control::Triphasic {
+                    u0: [0.1; 6],
+                    u_acc: 0.2,
+                    u_min: 0.005,
+                    t1: 0.2,
+                    t2: 0.7,
+                    u_dec: [0.05; 6],
+                    u_final: [0.1; 6],
+                    agonists: [true, false, true, false, false, false],
+                    involved: [true; 6],
+                },
+                0.1,
+                0.05,
+            ),
+            fits: vec![OpenLoopFit {
+                u_acc: 1.0 / 3.0 + k as f64,
+                t1: 0.2,
+                rms: f64::INFINITY,
+                rms_bayes: 1e-300,
+                simulations: (30, 12),
+                stop: "budget".into(),
+            }],
+            params: s.apply(&p),
+            error: (k == 3).then(|| "a \"failure\"".to_owned()),
+            simulations: 200 + k,
+        }
+    }
+
+    #[test]
+    fn rows_carry_outcomes_losslessly_and_the_merge_ranks_as_one_process() {
+        let g = Grid::quick();
+        let scores = [1.5, f64::NEG_INFINITY, 1.5, 2.25, 0.1 + 0.2, 1.5];
+        let outcomes: Vec<Outcome> = scores
+            .iter()
+            .enumerate()
+            .map(|(k, &sc)| synthetic(k, sc))
+            .collect();
+        let x = assemble(&g, outcomes.clone(), Vec::new());
+        let back: Vec<Outcome> = outcomes
+            .iter()
+            .enumerate()
+            .map(|(k, o)| {
+                let text = sweep::encode_checked(&OutcomeRow::of(k as u64, o)).expect("encode");
+                let row: OutcomeRow = serde_json::from_str(&text).expect("decode");
+                row.outcome().expect("outcome")
+            })
+            .collect();
+        let y = assemble(&g, back.clone(), Vec::new());
+        assert_eq!(ranked_csv(&x), ranked_csv(&y));
+        for (a, b) in outcomes.iter().zip(&back) {
+            assert_eq!(format!("{a:?}"), format!("{b:?}"));
+            assert_eq!(a.fits[0].u_acc.to_bits(), b.fits[0].u_acc.to_bits());
+            assert_eq!(a.structure[0].requirement, b.structure[0].requirement);
+        }
+        // ties keep the plan order (a stable sort), as the one-process run does
+        let order: Vec<f64> = y.ranked.iter().map(|o| o.fits[0].u_acc).collect();
+        assert_eq!(
+            order[..4],
+            [3.0 + 1.0 / 3.0, 1.0 / 3.0, 2.0 + 1.0 / 3.0, 5.0 + 1.0 / 3.0]
+        );
+        // a row whose class does not follow from its margins is refused
+        let mut row = OutcomeRow::of(0, &outcomes[0]);
+        row.findings[0].class = "fails".into();
+        assert!(row.outcome().unwrap_err().contains("is classed \"fails\""));
+    }
+
+    #[test]
+    fn the_grid_plan_is_stable_and_the_refinement_follows_from_the_outcomes() {
+        let g = Grid::quick();
+        let budget = FitBudget {
+            bayes: 30,
+            polish: 10,
+            grid: Some(0.01),
+            ..FitBudget::default()
+        };
+        let o = SweepOptions::new(&g, &budget, 2);
+        let plan = grid_plan(&o, "abc").expect("plan");
+        assert_eq!(plan.items.len(), 16);
+        assert_eq!(plan.header.options.budget(), budget);
+        assert_eq!(
+            grid_plan(&o, "abc").expect("again").header.hash,
+            plan.header.hash
+        );
+        assert_ne!(
+            grid_plan(&o, "abd").expect("other").header.hash,
+            plan.header.hash
+        );
+        let outcomes: Vec<Outcome> = (0..16).map(|k| synthetic(k, k as f64)).collect();
+        let r = refinement_plan(&plan, &outcomes).expect("refinement");
+        assert_eq!(r.header.first_id, 16);
+        assert_eq!(r.header.parent.as_deref(), Some(plan.header.hash.as_str()));
+        assert!(!r.items.is_empty() && r.items.iter().all(|i| i.index.is_none()));
+        // around the two best (15 and 14): each neighbour once, none on the grid
+        let mut v: Vec<[u64; N_AXES]> =
+            r.items.iter().map(|i| i.values.map(f64::to_bits)).collect();
+        v.sort();
+        v.dedup();
+        assert_eq!(v.len(), r.items.len());
+        let empty = grid_plan(
+            &SweepOptions {
+                refine: 0,
+                ..o.clone()
+            },
+            "abc",
+        )
+        .expect("plan");
+        assert!(refinement_plan(&empty, &outcomes)
+            .expect("none")
+            .items
+            .is_empty());
+        let none = SweepOptions {
+            levels: core::array::from_fn(|_| Vec::new()),
+            ..o
+        };
+        assert!(grid_plan(&none, "abc").unwrap_err().contains("no setting"));
     }
 
     #[test]

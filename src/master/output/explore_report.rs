@@ -6,7 +6,9 @@
 //! two most influential assumptions (`explore_heatmap.png/.svg`).
 
 use crate::master::calibration::explore::{self, Exploration, AXES, UNITS};
+use crate::master::calibration::sweep::Timing;
 use crate::master::output::heatmap::{heatmap_figure, HeatMap};
+use crate::master::paper::control_setting::ControlParams;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -25,17 +27,26 @@ fn findings_table(s: &mut String, o: &explore::Outcome) {
     }
 }
 
-/// The summary as Markdown.
-pub fn markdown(x: &Exploration, wall_seconds: f64) -> String {
+/// The summary as Markdown; `timing` says how long the sweep took (one process, or the
+/// sum over the merged shards).
+pub fn markdown(x: &Exploration, timing: &Timing) -> String {
     let mut s = String::from("# arm26 explore: the unknown assumptions, searched\n\n");
     let sims: usize = x.ranked.iter().map(|o| o.simulations).sum();
-    let _ = writeln!(
-        s,
-        "{} grid settings + {} refinement settings, {sims} simulations, {wall_seconds:.0} s wall ({:.1} ms per simulation, both cores).\n",
-        x.counts.0,
-        x.counts.1,
-        1e3 * wall_seconds / sims.max(1) as f64
-    );
+    let per = 1e3 * timing.seconds() / sims.max(1) as f64;
+    let _ = match timing {
+        Timing::Wall(w) => writeln!(
+            s,
+            "{} grid settings + {} refinement settings, {sims} simulations, {w:.0} s wall ({per:.1} ms per simulation, both cores).\n",
+            x.counts.0,
+            x.counts.1,
+        ),
+        Timing::Shards { wall, shards } => writeln!(
+            s,
+            "{} grid settings + {} refinement settings, {sims} simulations, {wall:.0} s wall summed over {shards} shard runs ({per:.1} ms per simulation and shard process).\n",
+            x.counts.0,
+            x.counts.1,
+        ),
+    };
     let counted = x.ranked.iter().filter(|o| o.counts()).count();
     let failed = x.ranked.iter().filter(|o| o.error.is_some()).count();
     let _ = writeln!(
@@ -137,10 +148,47 @@ pub fn markdown(x: &Exploration, wall_seconds: f64) -> String {
     s
 }
 
+/// `explore_best.json`: the most robust setting's parameters, with a provenance saying how
+/// they were found (`base`: the parameters swept around; `bayes_evals`: the fit's budget).
+/// None when no setting counts.
+pub fn best_json(
+    x: &Exploration,
+    base: &ControlParams,
+    bayes_evals: usize,
+) -> Result<Option<String>, String> {
+    let Some(best) = explore::most_robust(&x.ranked) else {
+        return Ok(None);
+    };
+    let (same, near) = explore::robustness(&x.ranked, best);
+    let mut p = best.params.clone();
+    let s = best.setting;
+    p.provenance = format!(
+        "Assumptions chosen by `arm26 explore` ({} + {} settings, {} with the paper's structure of the open loop): the most robust of the settings holding the most findings above resolution: u_des {}, u_des_dec {} ({} u_des), robot inertia {} kg m2, robot damping {} N m s/rad, start {} deg, duration {} s; {} of {} findings hold, score {:.3}; {same} of {near} grid neighbours hold as many. u_acc and t1: Bayesian optimisation inside the structure ({} simulations each). Everything else from: {}",
+        x.counts.0,
+        x.counts.1,
+        x.ranked.iter().filter(|o| o.counts()).count(),
+        s.u_des,
+        s.u_des_dec(),
+        s.dec_ratio,
+        s.robot_inertia,
+        s.robot_damping,
+        s.start_deg,
+        s.duration,
+        best.holds,
+        best.findings.len(),
+        best.score,
+        bayes_evals,
+        base.provenance
+    );
+    Ok(Some(
+        serde_json::to_string_pretty(&p).map_err(|e| e.to_string())? + "\n",
+    ))
+}
+
 /// Writes `explore.csv`, `explore.md` and the heat map into `dir`.
-pub fn write(x: &Exploration, dir: &Path, wall_seconds: f64) -> Result<String, String> {
+pub fn write(x: &Exploration, dir: &Path, timing: &Timing) -> Result<String, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let md = markdown(x, wall_seconds);
+    let md = markdown(x, timing);
     for (name, body) in [
         ("explore.csv", explore::ranked_csv(x)),
         ("explore.md", md.clone()),
