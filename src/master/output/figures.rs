@@ -20,8 +20,10 @@
 //! font at build or run time, and renders the same pixels on every machine. (plotters'
 //! `ttf` back end would instead look fonts up through fontconfig and freetype: system `-dev`
 //! packages at build time and installed fonts at run time, i.e. more moving parts.) The SVG
-//! files name the family `sans-serif` and leave the glyphs to the viewer.
+//! files name the family `sans-serif` and leave the glyphs to the viewer. The PNGs' text is
+//! drawn glyph by glyph by [`super::glyphs`] (plotters' own path spaces letters unevenly).
 
+use super::glyphs::EvenText;
 use std::ffi::OsString;
 use std::fmt;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -263,7 +265,7 @@ pub(super) fn with_suffix(stem: &Path, ext: &str) -> PathBuf {
 /// `size` pixels; any error or panic becomes a [`FigureError`] naming the file.
 pub(super) fn render<P, S>(stem: &Path, size: (u32, u32), png: P, svg: S) -> Result<(), FigureError>
 where
-    P: FnOnce(&DrawingArea<BitMapBackend<'_>, Shift>) -> Result<(), String>,
+    P: FnOnce(&DrawingArea<EvenText<'_>, Shift>) -> Result<(), String>,
     S: FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), String>,
 {
     let png_path = with_suffix(stem, "png");
@@ -275,7 +277,7 @@ where
     }
     let svg_path = with_suffix(stem, "svg");
     guarded(&png_path, || {
-        let root = BitMapBackend::new(&png_path, size).into_drawing_area();
+        let root = EvenText(BitMapBackend::new(&png_path, size)).into_drawing_area();
         png(&root)?;
         root.present().map_err(|e| e.to_string())
     })?;

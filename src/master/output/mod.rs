@@ -6,6 +6,7 @@ pub mod animation;
 pub mod calibration_report;
 pub mod explore_report;
 pub mod figures;
+pub mod glyphs;
 pub mod heatmap;
 pub mod paper_figures;
 pub mod report_html;
