@@ -18,7 +18,7 @@
  * arrays passed in are only read or written during the call. */
 
 /* GUID of this build's modelDescription.xml: pass it to fmi2Instantiate. */
-#define ARM26_GUID "{49ef8907-7bf0-0ca8-c3fa-c667e4a52e07}"
+#define ARM26_GUID "{226339d1-54a3-946c-24f4-07e16c87ac1d}"
 
 
 /**
@@ -60,11 +60,6 @@
  * Muscle index: biart_extensor.
  */
 #define ARM26_MUSCLE_BIART_EXTENSOR 5
-
-/**
- * Independent variable `time` [s].
- */
-#define ARM26_VR_TIME 0
 
 /**
  * Input: stimulation of muscle i, + muscle index [–].

@@ -66,6 +66,11 @@ struct Built {
 }
 
 fn run_ok(cmd: &mut Command) -> String {
+    run_ok_with_stderr(cmd).0
+}
+
+/// [`run_ok`], also returning what the command wrote to stderr.
+fn run_ok_with_stderr(cmd: &mut Command) -> (String, String) {
     let out = cmd
         .output()
         .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
@@ -76,7 +81,10 @@ fn run_ok(cmd: &mut Command) -> String {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    String::from_utf8_lossy(&out.stdout).into_owned()
+    (
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// Builds the controller and exoskeleton libraries, runs `arm26-fmu` for the three FMUs
@@ -579,8 +587,19 @@ fn python(interpreter: &Path, script: &str, args: &[&dyn AsRef<std::ffi::OsStr>]
     for a in args {
         cmd.arg(a);
     }
-    let stdout = run_ok(&mut cmd);
+    let (stdout, stderr) = run_ok_with_stderr(&mut cmd);
     eprint!("{stdout}");
+    // what the tool logged: no error of its own about the FMUs (libcosim's FMI Library
+    // logs "[error] Start attribute is required ..." for a declared `time` variable)
+    let errors: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.to_ascii_lowercase().contains("error"))
+        .collect();
+    assert!(
+        errors.is_empty(),
+        "{script} logged errors:\n{}",
+        errors.join("\n")
+    );
 }
 
 fn tool_version(interpreter: &Path, module: &str) -> String {

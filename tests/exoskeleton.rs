@@ -136,7 +136,6 @@ fn description_matches_binary_and_defaults() {
     assert_eq!(fmu.version(), "2.0");
     assert_eq!(fmu.types_platform(), "default");
     for (name, r) in [
-        ("time", vr::TIME),
         ("arm.angle", vr::ARM_ANGLE),
         ("arm.velocity", vr::ARM_VELOCITY),
         ("motor.command", vr::MOTOR_COMMAND),
@@ -185,7 +184,7 @@ fn outputs_follow_the_equation() {
         )
         .expect("inputs");
         // T_m = 0: the motor torque passes through at the next step
-        let now = get(&mut i, vr::TIME);
+        let now = i.last_successful_time().expect("time");
         i.do_step(now, 0.001).expect("step");
         let want = k * (theta_ref - theta) + b * (0.0 - omega) + u_m;
         let got = get(&mut i, vr::INTERACTION_TORQUE);
@@ -212,7 +211,7 @@ fn outputs_follow_the_equation() {
         assert!((got - want).abs() < 1e-12, "step {n}: {got} vs {want}");
         assert_eq!(get(&mut i, vr::INTERACTION_TORQUE), got);
     }
-    assert!((get(&mut i, vr::TIME) - 0.02).abs() < 1e-15);
+    assert!((i.last_successful_time().expect("time") - 0.02).abs() < 1e-15);
     i.terminate().expect("terminate");
 
     // a command set before step mode: the motor starts in steady state, already when the
@@ -295,13 +294,15 @@ fn fmu_state_round_trips_and_bad_payloads_are_refused() {
         .expect("inputs");
     i.do_step(0.0, 0.001).expect("step");
     let all = [
-        vr::TIME,
         vr::ARM_ANGLE,
         vr::MOTOR_COMMAND,
         vr::INTERACTION_TORQUE,
         vr::MOTOR_DELIVERED,
     ];
-    let read = |i: &mut Instance| all.map(|r| get(i, r));
+    let read = |i: &mut Instance| {
+        let t = i.last_successful_time().expect("time");
+        (t, all.map(|r| get(i, r)))
+    };
     let saved = i.get_state().expect("get state");
     let before = read(&mut i);
     i.do_step(0.001, 0.001).expect("step");

@@ -213,7 +213,8 @@ fn null_pointers_unknown_references_and_unsettable_variables() {
         i.set_real(&[ARM26_VR_ANGLE + 1], &[1.0]),
         "elbow.angle (Output) cannot be set",
     );
-    expect_error(i.set_real(&[ARM26_VR_TIME], &[1.0]), "cannot be set");
+    // value reference 0 is declared by no variable (time is implicit, not a variable)
+    expect_error(i.get_real(&[0], &mut v), "unknown Real value reference 0");
     expect_error(
         i.set_real(&[ARM26_VR_MUSCLE_PARAMS], &[900.0]),
         "fixed parameter",
@@ -349,9 +350,8 @@ fn bad_steps_are_refused() {
     i.do_step(0.0, 0.1).expect("step");
     i.do_step(0.1 + 1e-17, 0.09999999999999998)
         .expect("jittered step");
-    let mut t = [0.0];
-    i.get_real(&[ARM26_VR_TIME], &mut t).expect("time");
-    assert!((t[0] - 0.2).abs() < 1e-15);
+    let t = i.last_successful_time().expect("fmi2LastSuccessfulTime");
+    assert!((t - 0.2).abs() < 1e-15);
 }
 
 #[test]

@@ -25,7 +25,7 @@ fn a_panic_in_do_step_is_fatal_for_the_instance_only() {
         other => panic!("expected fmi2Fatal, got {other:?}"),
     }
     let mut v = [0.0];
-    match doomed.get_real(&[common::vr::ARM26_VR_TIME], &mut v) {
+    match doomed.get_real(&[common::vr::ARM26_VR_ANGLE], &mut v) {
         Err(ImportError::Call { status: 4, .. }) => {}
         other => panic!("a poisoned instance must answer fmi2Fatal, got {other:?}"),
     }

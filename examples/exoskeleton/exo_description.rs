@@ -21,8 +21,6 @@ pub const MODEL_IDENTIFIER: &str = "Exoskeleton";
 
 /// Value references, each given to its variable in [`VARIABLES`].
 pub mod vr {
-    /// `time` [s].
-    pub const TIME: u32 = 0;
     /// `arm.angle` θ_arm [rad].
     pub const ARM_ANGLE: u32 = 1;
     /// `arm.velocity` θ̇_arm [rad/s].
@@ -55,8 +53,6 @@ pub const DEFAULT_MOTOR_TIME_CONSTANT: f64 = 0.005;
 /// What a variable is to the master.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Causality {
-    /// The simulation time.
-    Independent,
     /// Set by the master at any communication point.
     Input,
     /// Computed; the value references it depends on directly in step mode, and those its
@@ -89,7 +85,7 @@ const ANY: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
 const NON_NEGATIVE: (f64, f64) = (0.0, f64::INFINITY);
 
 use vr::*;
-use Causality::{Independent, Input, Output, Parameter};
+use Causality::{Input, Output, Parameter};
 
 /// The variables, in description order (index = position + 1); one row per line.
 ///
@@ -100,12 +96,9 @@ use Causality::{Independent, Input, Output, Parameter};
 /// both depend on `motor.command`, τ also on the parameters k, b and θ_ref (not on T_m).
 /// `tests/fmu_dependencies.rs` derives all of them through the FMU.
 #[rustfmt::skip]
-pub static VARIABLES: [Variable; 10] = [
-    // the independent variable as FMI 2.0 wants it, without start or initial (see the same
-    // row in crates/arm26-fmu/src/variables.rs for the FMI Library's false "Start
-    // attribute is required" error)
-    Variable { name: "time", vr: TIME, causality: Independent, unit: "s", start: None, range: ANY,
-        description: "simulation time" },
+pub static VARIABLES: [Variable; 9] = [
+    // no independent variable: `time` [s] is implicit (FMI 2.0 §2.2.7); see the same note
+    // in crates/arm26-fmu/src/variables.rs (libcosim's FMI Library and a declared `time`)
     Variable { name: "arm.angle", vr: ARM_ANGLE, causality: Input, unit: "rad", start: Some(0.0), range: ANY,
         description: "arm elbow angle theta_arm, flexion positive" },
     Variable { name: "arm.velocity", vr: ARM_VELOCITY, causality: Input, unit: "rad/s", start: Some(0.0), range: ANY,
@@ -149,7 +142,6 @@ const CATEGORY_DESCRIPTIONS: [&str; 4] = [
 /// The `<ScalarVariable>` of a table row.
 fn scalar(v: &Variable) -> ScalarVariable {
     let causality = match v.causality {
-        Independent => "independent",
         Input => "input",
         Output(..) => "output",
         Parameter => "parameter",

@@ -84,7 +84,6 @@ impl Exo {
     /// value references not in the table).
     fn slot(&mut self, r: u32) -> Option<&mut f64> {
         Some(match r {
-            vr::TIME => &mut self.time,
             vr::ARM_ANGLE => &mut self.arm_angle,
             vr::ARM_VELOCITY => &mut self.arm_velocity,
             vr::MOTOR_COMMAND => &mut self.motor_command,
@@ -251,7 +250,8 @@ impl Slave for Exo {
         *self = *saved;
     }
 
-    /// The stored variables in table order, then the stop time (f64, little endian).
+    /// The stored variables in table order, then the time and the stop time (f64, little
+    /// endian).
     fn serialize(saved: &Exo, out: &mut Vec<u8>) {
         let mut m = *saved;
         for v in &VARIABLES {
@@ -259,6 +259,7 @@ impl Slave for Exo {
                 out.extend_from_slice(&x.to_le_bytes());
             }
         }
+        out.extend_from_slice(&m.time.to_le_bytes());
         out.extend_from_slice(&m.stop_time.to_le_bytes());
     }
 
@@ -282,7 +283,11 @@ impl Slave for Exo {
                 admissible(v, *x)?;
             }
         }
+        m.time = next();
         m.stop_time = next();
+        if !m.time.is_finite() {
+            return refuse(format!("time {} is not finite", m.time));
+        }
         if m.stop_time.is_nan() || beyond(m.time, m.stop_time) {
             let (stop, t) = (m.stop_time, m.time);
             return refuse(format!("stop time {stop} is NaN or before the time {t}"));

@@ -435,12 +435,13 @@ const SPECIAL: [f64; 14] = [
 
 /// Value sets of the model the generator draws from.
 struct Sets {
-    time: u32,
+    /// The independent variable, if the model declares one.
+    time: Option<u32>,
     outputs: Vec<u32>,
     inputs: Vec<u32>,
     params: Vec<u32>,
     bools: Vec<u32>,
-    /// The probe: time, joint angles and velocities, activations.
+    /// The probe: joint angles and velocities, activations.
     probe: Vec<u32>,
     /// A stimulation input (for the state probe after a failed step).
     stim: u32,
@@ -535,8 +536,9 @@ impl<'a> Fuzzer<'a> {
                 .map(|v| v.vr)
                 .collect::<Vec<_>>()
         };
-        let mut probe = vec![m.time_vr()];
-        probe.extend(by_name(".angle"));
+        // no time: the model declares none (it is implicit); [`Self::probe_bits`] adds
+        // fmi2LastSuccessfulTime
+        let mut probe = by_name(".angle");
         probe.extend(by_name(".velocity"));
         probe.extend(by_name(".activation"));
         let stim = m
@@ -1027,7 +1029,7 @@ impl<'a> Fuzzer<'a> {
                 }
                 Func::DoStep => (self.api.fmi2DoStep)(null, 0.0, 1e-3, FMI2_TRUE),
                 _ => {
-                    let vr = [self.sets.time];
+                    let vr = [self.sets.time.unwrap_or(0)];
                     let mut out = [0.0];
                     (self.api.fmi2GetReal)(null, vr.as_ptr(), 1, out.as_mut_ptr())
                 }
@@ -1409,7 +1411,10 @@ impl<'a> Fuzzer<'a> {
                         0 => *self.rng.pick(&self.sets.outputs),
                         1 => *self.rng.pick(&self.sets.inputs),
                         2 => *self.rng.pick(&self.sets.params),
-                        3 => self.sets.time,
+                        3 => match self.sets.time {
+                            Some(t) => t,
+                            None => *self.rng.pick(&self.sets.outputs),
+                        },
                         _ => self.unknown_vr(ty),
                     }
                 }
@@ -1536,7 +1541,7 @@ impl<'a> Fuzzer<'a> {
                 self.violate(
                     pre,
                     Basis::Invariant,
-                    format!("{name} (vr {vr}) = {v} is not finite; crafted lineage: {}; time, angles, velocities, activations: {probe:?}; settings changed from their start values: {changed}", self.slots[k].sh.crafted),
+                    format!("{name} (vr {vr}) = {v} is not finite; crafted lineage: {}; angles, velocities, activations: {probe:?}; settings changed from their start values: {changed}", self.slots[k].sh.crafted),
                 );
             }
             if ty == Ty::Boolean {
@@ -1593,9 +1598,9 @@ impl<'a> Fuzzer<'a> {
     /// MAX_JOINT_SPEED, MAX_JOINT_ANGLE): what is beyond them in instance `k`, if anything.
     fn beyond_bounds(&self, k: usize) -> Option<String> {
         let p = self.peek(k);
-        // the probe: time, 2 angles, 2 velocities, activations
-        let angles = p.iter().skip(1).take(2);
-        let speeds = p.iter().skip(3).take(2);
+        // the probe: 2 angles, 2 velocities, activations
+        let angles = p.iter().take(2);
+        let speeds = p.iter().skip(2).take(2);
         if let Some(a) = angles
             .clone()
             .find(|a| a.is_nan() || a.abs() > MAX_JOINT_ANGLE)
@@ -2054,8 +2059,26 @@ impl<'a> Fuzzer<'a> {
             return None;
         }
         let vrs = self.sets.probe.clone();
-        self.get_real_of(k, Some(vrs), true)
-            .map(|v| v.iter().map(|x| x.to_bits()).collect())
+        let mut bits: Vec<u64> = self
+            .get_real_of(k, Some(vrs), true)?
+            .iter()
+            .map(|x| x.to_bits())
+            .collect();
+        // and the time, which no variable shows
+        bits.push(self.last_successful_time(k).map_or(u64::MAX, f64::to_bits));
+        Some(bits)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime) of instance `k`, without checks or
+    /// bookkeeping; `None` if it fails.
+    fn last_successful_time(&self, k: usize) -> Option<f64> {
+        let mut t = f64::NAN;
+        // SAFETY: a live instance, one value to write
+        let status = unsafe {
+            (self.api.fmi2GetRealStatus)(self.slots[k].comp, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
+        };
+        self.slots[k].host.take();
+        (status == OK).then_some(t)
     }
 
     fn get_fmu_state(&mut self, k: usize) {
@@ -2705,8 +2728,12 @@ impl<'a> Fuzzer<'a> {
         // the oracle reads the time and the probe first (both allowed in StepComplete)
         let in_step = self.slots[k].sh.state == St::StepComplete && !self.slots[k].fatal;
         if in_step && self.slots[k].sh.time.is_none() {
-            let vrs = vec![self.sets.time];
-            self.get_real_of(k, Some(vrs), true);
+            match self.sets.time {
+                Some(t) => {
+                    self.get_real_of(k, Some(vec![t]), true);
+                }
+                None => self.slots[k].sh.time = self.last_successful_time(k),
+            }
         }
         let before = if in_step { self.probe_bits(k) } else { None };
         let pre = self.pre(Some(k), Func::DoStep);

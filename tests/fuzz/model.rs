@@ -159,12 +159,12 @@ impl Model {
             .collect()
     }
 
-    /// The independent variable's value reference.
-    pub fn time_vr(&self) -> u32 {
+    /// The independent variable's value reference, if the model declares one.
+    pub fn time_vr(&self) -> Option<u32> {
         self.vars
             .iter()
             .find(|v| v.causality == Causality::Independent)
-            .map_or(0, |v| v.vr)
+            .map(|v| v.vr)
     }
 
     /// Number of parameters and inputs (all types): what an FMU state must carry besides

@@ -180,7 +180,6 @@ fn model_structure_lists_every_output_with_its_index() {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
-            Causality::Independent => "independent",
         };
         assert_eq!(c, x.causality, "{}", v.name());
     }

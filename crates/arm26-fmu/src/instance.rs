@@ -459,7 +459,6 @@ impl Instance {
             )));
         };
         match var.causality() {
-            Causality::Independent => Ok(self.core.time()),
             Causality::Parameter | Causality::Input => var
                 .read_setting(&self.core.config, &self.core.inputs)
                 .ok_or_else(|| FmiError::error(format!("{} cannot be read", var.name()))),

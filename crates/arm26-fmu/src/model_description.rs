@@ -24,7 +24,6 @@ fn scalar(v: Variable) -> ScalarVariable {
         Causality::Parameter => ("parameter", "fixed", Some("exact")),
         Causality::Input => ("input", "continuous", None),
         Causality::Output => ("output", "continuous", None),
-        Causality::Independent => ("independent", "continuous", None),
     };
     let (real, boolean) = match v.ty() {
         Type::Real => (

@@ -70,8 +70,6 @@ pub enum Causality {
     Input,
     /// Computed.
     Output,
-    /// Time.
-    Independent,
 }
 
 /// FMI base type.
@@ -148,8 +146,6 @@ impl InputSlot {
 /// comes from the variable.
 #[derive(Clone, Copy)]
 pub enum Access {
-    /// The independent variable.
-    Time,
     /// A Boolean field of the configuration.
     Flag(Field<Config, bool>),
     /// A Real field of the configuration.
@@ -387,7 +383,7 @@ const MAX_GRAVITY: f64 = 100.0;
 const MAX_INITIAL_SPEED: f64 = 100.0;
 
 use Access as A;
-use Causality::{Independent, Input, Output, Parameter};
+use Causality::{Input, Output, Parameter};
 use Feedthrough::{JointInputs, OwnStimulation};
 
 /// The muscle outputs of a muscle's block, at the `ARM26_MUSCLE_*` offsets.
@@ -519,16 +515,12 @@ const MUSCLE_PARAMS: &[Row] = &[
 
 /// The table, in the order of `ModelVariables`.
 #[rustfmt::skip]
-const TABLE: [Group; 10] = [
-    // FMI 2.0 §2.2.7: the independent variable is a Real without `start` (and without
-    // `initial`), variability continuous; name "time" and unit "s" are the recommended
-    // ones. The FMI Library that libcosim loads FMUs with (versions before its 2024 fix)
-    // logs "Start attribute is required for this causality, variability and initial
-    // combination" for every such variable, the Modelica Reference-FMUs' `time` too: a
-    // false positive, not worked around here (a start value would break the standard).
-    Group::new(Independent, Type::Real, Members::One, &[
-        Row::new(ARM26_VR_TIME, "time", A::Time).unit("s").about("simulation time"),
-    ]),
+const TABLE: [Group; 9] = [
+    // No independent variable: FMI 2.0 §2.2.7 makes `time` [s] implicit when none is
+    // declared. A declared one (a Real without `start`, as the standard asks) makes the FMI
+    // Library of libcosim log "Start attribute is required for this causality, variability
+    // and initial combination" on every load, the Reference FMUs' `time` too; the tools
+    // know the time anyway (fmi2DoStep's arguments, fmi2GetRealStatus).
     Group::new(Input, Type::Real, Members::Muscles, &[
         Row::new(ARM26_VR_STIMULATION, "u", A::Input(InputSlot::Stimulation)).unit("1")
             .range((0.0, 1.0))
@@ -916,7 +908,7 @@ impl Variable {
             Causality::Parameter | Causality::Input => {
                 self.read_setting(&Config::default(), &start_inputs())
             }
-            Causality::Output | Causality::Independent => None,
+            Causality::Output => None,
         }
     }
 
@@ -984,9 +976,7 @@ impl Variable {
             Access::Mtu(f) => *(f.get)(&cfg.params.muscles.get(m)?.mtu),
             Access::Activation(f) => *(f.get)(&cfg.params.muscles.get(m)?.activation),
             Access::Input(slot) => *slot.values(inputs).get(m)?,
-            Access::Time | Access::Joint(_) | Access::Muscle(_) | Access::Contact(_) => {
-                return None
-            }
+            Access::Joint(_) | Access::Muscle(_) | Access::Contact(_) => return None,
         })
     }
 
@@ -1006,9 +996,7 @@ impl Variable {
                 SettingMut::Real((f.set)(&mut cfg.params.muscles.get_mut(m)?.activation))
             }
             Access::Input(slot) => SettingMut::Real(slot.values_mut(inputs).get_mut(m)?),
-            Access::Time | Access::Joint(_) | Access::Muscle(_) | Access::Contact(_) => {
-                return None
-            }
+            Access::Joint(_) | Access::Muscle(_) | Access::Contact(_) => return None,
         })
     }
 
@@ -1185,9 +1173,7 @@ mod tests {
                 );
             }
         }
-        for v in
-            table().filter(|v| matches!(v.causality(), Causality::Output | Causality::Independent))
-        {
+        for v in table().filter(|v| matches!(v.causality(), Causality::Output)) {
             let (mut cfg, mut inputs) = (cfg0.clone(), inputs0);
             assert!(v.read_setting(&cfg, &inputs).is_none(), "{}", v.name());
             assert!(
@@ -1245,7 +1231,7 @@ mod tests {
                 Causality::Parameter | Causality::Input => {
                     assert!(v.start().is_some(), "{}", v.name())
                 }
-                Causality::Output | Causality::Independent => {
+                Causality::Output => {
                     assert!(v.start().is_none(), "{}", v.name())
                 }
             }

@@ -22,8 +22,6 @@ pub const ARM26_MUSCLE_BIART_FLEXOR: u32 = 4;
 /// Muscle index: biart_extensor.
 pub const ARM26_MUSCLE_BIART_EXTENSOR: u32 = 5;
 
-/// Independent variable `time` [s].
-pub const ARM26_VR_TIME: u32 = 0;
 /// Input: stimulation of muscle i, + muscle index [–].
 pub const ARM26_VR_STIMULATION: u32 = 1;
 /// Input: external torque on a joint, + joint index [N m].

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{e6d04f73-d56a-c259-39b7-9a93d49e42c6}" description="Neural controller of Stollenmaier, Ilg &amp; Haeufle (2020) for the 6 muscles of Arm26: triphasic open loop (eq. 2, onset 0.1 s) plus delayed muscle-spindle reflex (eq. 4) against a reference lambda(t), u = clip(u_open + u_closed, 0, 1) (eq. 1); fixed communication step, delay a whole number of steps, no direct feedthrough" generationTool="arm26 controller-fmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{19c5a28d-65a1-4b3f-10bd-90a45965efc8}" description="Neural controller of Stollenmaier, Ilg &amp; Haeufle (2020) for the 6 muscles of Arm26: triphasic open loop (eq. 2, onset 0.1 s) plus delayed muscle-spindle reflex (eq. 4) against a reference lambda(t), u = clip(u_open + u_closed, 0, 1) (eq. 1); fixed communication step, delay a whole number of steps, no direct feedthrough" generationTool="arm26 controller-fmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" canHandleVariableCommunicationStepSize="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" providesDirectionalDerivative="false" />
   <UnitDefinitions>
     <Unit name="1">
@@ -23,9 +23,6 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.001" />
   <ModelVariables>
-    <ScalarVariable name="time" valueReference="0" description="simulation time t_k = k h after k steps of the fixed communication step h from t = 0" causality="independent" variability="continuous">
-      <Real unit="s" />
-    </ScalarVariable>
     <ScalarVariable name="Shoulder_Anteversion.l_CE" valueReference="100" description="measured contractile element length (connect Arm26&apos;s output of the same name); the value set at communication point k enters the spindle error l_CE - lambda_k of point k in the fmi2DoStep that starts there and reaches the outputs one delay later: no direct feedthrough" causality="input" variability="continuous">
       <Real unit="m" start="0.134" />
     </ScalarVariable>
@@ -251,6 +248,7 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="13" dependencies="" />
       <Unknown index="14" dependencies="" />
       <Unknown index="15" dependencies="" />
       <Unknown index="16" dependencies="" />
@@ -268,27 +266,26 @@
       <Unknown index="28" dependencies="" />
       <Unknown index="29" dependencies="" />
       <Unknown index="30" dependencies="" />
-      <Unknown index="31" dependencies="" />
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="13" dependencies="31" />
       <Unknown index="14" dependencies="32" />
       <Unknown index="15" dependencies="33" />
       <Unknown index="16" dependencies="34" />
       <Unknown index="17" dependencies="35" />
       <Unknown index="18" dependencies="36" />
-      <Unknown index="19" dependencies="37" />
+      <Unknown index="19" dependencies="31" />
       <Unknown index="20" dependencies="32" />
       <Unknown index="21" dependencies="33" />
       <Unknown index="22" dependencies="34" />
       <Unknown index="23" dependencies="35" />
       <Unknown index="24" dependencies="36" />
-      <Unknown index="25" dependencies="37" />
+      <Unknown index="25" dependencies="" />
       <Unknown index="26" dependencies="" />
       <Unknown index="27" dependencies="" />
       <Unknown index="28" dependencies="" />
       <Unknown index="29" dependencies="" />
       <Unknown index="30" dependencies="" />
-      <Unknown index="31" dependencies="" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

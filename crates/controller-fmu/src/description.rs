@@ -141,7 +141,6 @@ fn start_real(v: &Variable) -> Option<f64> {
 fn scalar(v: Variable) -> Scalar {
     let g = v.group;
     let (causality, variability, initial) = match g.causality {
-        Causality::Independent => ("independent", "continuous", None),
         Causality::Input => ("input", "continuous", None),
         Causality::Output => ("output", "continuous", Some("calculated")),
         Causality::Parameter => ("parameter", "fixed", Some("exact")),

@@ -29,7 +29,7 @@
 //!   [s], `delay` [s] in [0, 1 s], `<m>.l_CE_opt` [m]; and the String `reference`, a CSV
 //!   file inside the FMU's `resources/` folder (default `reference.csv`; format in
 //!   [`reference`](mod@reference)).
-//! - `time` [s], independent: t_k = k h.
+//! - no `time` variable: it is implicit (FMI 2.0 §2.2.7); fmi2GetRealStatus gives t_k = k h.
 //!
 //! Defaults: the open loop of the model crate's reference flexion (`arm26::reference`:
 //! u0 its hold phase, u_acc = 0.12 for the agonists Elbow_flexor and biart_flexor, u_min =
@@ -193,7 +193,6 @@ impl Slave for Controller {
         let i = v.index();
         let c = &mut self.core;
         Ok(match v.group.slot {
-            Slot::Time => c.time(),
             Slot::U => c.u()[i],
             Slot::UOpen => c.open()[i],
             Slot::UClosed => c.closed()[i],

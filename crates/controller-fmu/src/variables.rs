@@ -14,8 +14,6 @@ use std::ffi::CString;
 
 /// Value references (a per-muscle group occupies `base .. base + 6`).
 pub mod vr {
-    /// `time` [s].
-    pub const TIME: u32 = 0;
     /// `<m>.l_CE`, input: measured fibre length [m].
     pub const L_CE: u32 = 100;
     /// `<m>.v_CE`, input: measured fibre velocity [m/s].
@@ -132,8 +130,6 @@ impl Default for Inputs {
 /// FMI causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
-    /// Time.
-    Independent,
     /// Set by the master at communication points.
     Input,
     /// Computed.
@@ -156,8 +152,6 @@ pub enum Type {
 /// What a group's variables are (the muscle, for a per-muscle group, is the variable's).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Slot {
-    /// `time`.
-    Time,
     /// `<m>.l_CE`.
     LCe,
     /// `<m>.v_CE`.
@@ -225,7 +219,7 @@ const ANY: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
 const UNIT: (f64, f64) = (0.0, 1.0);
 const TIME_RANGE: (f64, f64) = (0.0, f64::INFINITY);
 
-use Causality::{Independent, Input, Output, Parameter};
+use Causality::{Input, Output, Parameter};
 
 #[allow(clippy::too_many_arguments)]
 const fn g(
@@ -254,10 +248,8 @@ const fn g(
 
 /// The table, in `ModelVariables` order (a per-muscle group lists its six muscles).
 #[rustfmt::skip]
-pub static GROUPS: [Group; 20] = [
-    // the independent variable without start or initial, as FMI 2.0 wants it
-    g(Slot::Time, vr::TIME, false, "time", Type::Real, Independent, Some("s"), ANY,
-        "simulation time t_k = k h after k steps of the fixed communication step h from t = 0"),
+pub static GROUPS: [Group; 19] = [
+    // no independent variable: `time` [s] is implicit (FMI 2.0 §2.2.7), as in Arm26.fmu
     g(Slot::LCe, vr::L_CE, true, "l_CE", Type::Real, Input, Some("m"), ANY,
         "measured contractile element length (connect Arm26's output of the same name); the value set at communication point k enters the spindle error l_CE - lambda_k of point k in the fmi2DoStep that starts there and reaches the outputs one delay later: no direct feedthrough"),
     g(Slot::VCe, vr::V_CE, true, "v_CE", Type::Real, Input, Some("m/s"), ANY,
@@ -436,8 +428,9 @@ mod tests {
             assert_eq!(back.name(), v.name());
         }
         assert_eq!(seen.len(), count());
-        // 1 time, 12 inputs, 18 outputs, 36 per-muscle parameters, 7 scalars, 1 string
-        assert_eq!(count(), 75);
+        // 12 inputs, 18 outputs, 36 per-muscle parameters, 7 scalars, 1 string; no time
+        assert_eq!(count(), 74);
+        assert!(lookup(0, Type::Real).is_none(), "time is implicit");
         assert!(lookup(106, Type::Real).is_none(), "past the six l_CE");
         assert!(lookup(vr::AGONIST, Type::Real).is_none(), "a Boolean");
         assert!(lookup(vr::REFERENCE, Type::String).is_some());

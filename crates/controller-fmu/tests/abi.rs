@@ -266,6 +266,14 @@ impl Inst {
         // SAFETY: both arrays hold vrs.len() elements
         unsafe { (api().fmi2SetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the instance's time (no `time` variable).
+    fn time(&self) -> f64 {
+        let mut t = f64::NAN;
+        // SAFETY: a live instance, one value to write
+        let s = unsafe { (api().fmi2GetRealStatus)(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) };
+        assert_eq!(s, OK, "fmi2GetRealStatus: {}", self.log.text());
+        t
+    }
     fn get_real(&self, vrs: &[u32]) -> Vec<f64> {
         let mut out = vec![f64::NAN; vrs.len()];
         // SAFETY: both arrays hold vrs.len() elements
@@ -503,7 +511,7 @@ fn a_thousand_steps_give_the_masters_stimulations_bit_for_bit() {
         let open = s.open.open_loop(k as f64 * 1e-3);
         let u = total(&open, &closed);
         assert_eq!(outputs(&i), bits(&u, &open, &closed), "point {k}");
-        let t = i.get_real(&[vr("time")])[0];
+        let t = i.time();
         assert_eq!(t, k as f64 * 1e-3, "time at point {k}");
         clipped |= u.iter().any(|x| *x == 0.0 || *x == 1.0);
         fed_back |= closed.iter().any(|x| *x != 0.0);
@@ -582,7 +590,7 @@ fn steps_that_break_the_grid_are_refused_with_fmi2_error() {
     );
     // the instance is unchanged: a 1 ms step works
     i.log.clear();
-    assert_eq!(i.get_real(&[vr("time")]), [0.0]);
+    assert_eq!(i.time(), 0.0);
     assert_eq!(i.step(0.0, 1e-3), OK, "{}", i.log.text());
     // a changed step size
     assert_eq!(i.step(1e-3, 2e-3), ERROR);
