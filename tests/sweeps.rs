@@ -36,6 +36,14 @@ fn ok(dir: &Path, args: &[&str]) -> String {
     text(&o)
 }
 
+/// `arm26 evaluate --plan PLAN --shard K --out OUT` in `dir`, required to succeed.
+fn evaluate(dir: &Path, plan: &str, shard: &str, out: &str) -> String {
+    ok(
+        dir,
+        &["evaluate", "--plan", plan, "--shard", shard, "--out", out],
+    )
+}
+
 /// Runs and requires a failure whose message contains every one of `want`.
 fn refused(dir: &Path, args: &[&str], want: &[&str]) -> String {
     let o = run(dir, args);
@@ -103,18 +111,7 @@ fn a_killed_and_resumed_sharded_explore_merges_byte_identical_to_one_process() {
     assert_eq!(lines.lines().count(), 7, "header + 6 settings");
 
     // the grid in two shards: 2/2 first, then 1/2 killed after its first setting
-    ok(
-        &d,
-        &[
-            "evaluate",
-            "--plan",
-            "plan.jsonl",
-            "--shard",
-            "2/2",
-            "--out",
-            "grid",
-        ],
-    );
+    evaluate(&d, "plan.jsonl", "2/2", "grid");
     let mut child = arm26(
         &d,
         &[
@@ -166,32 +163,10 @@ fn a_killed_and_resumed_sharded_explore_merges_byte_identical_to_one_process() {
         &["explore", "--merge", "grid", "--out", "m1"],
         &["shard 1/2 is missing", "settings 0, 2, 4", "--shard 1/2"],
     );
-    let t = ok(
-        &d,
-        &[
-            "evaluate",
-            "--plan",
-            "plan.jsonl",
-            "--shard",
-            "1/2",
-            "--out",
-            "grid",
-        ],
-    );
+    let t = evaluate(&d, "plan.jsonl", "1/2", "grid");
     assert!(t.contains("taken from the journal"), "did not resume: {t}");
     assert!(journal().is_none(), "the journal was left");
-    let t = ok(
-        &d,
-        &[
-            "evaluate",
-            "--plan",
-            "plan.jsonl",
-            "--shard",
-            "1/2",
-            "--out",
-            "grid",
-        ],
-    );
+    let t = evaluate(&d, "plan.jsonl", "1/2", "grid");
     assert!(t.contains("already done"), "{t}");
 
     // the grid's merge: its report and the refinement's plan
@@ -209,12 +184,7 @@ fn a_killed_and_resumed_sharded_explore_merges_byte_identical_to_one_process() {
     );
     let refine_s = refine.to_string_lossy().into_owned();
     for k in ["3/3", "1/3", "2/3"] {
-        ok(
-            &d,
-            &[
-                "evaluate", "--plan", &refine_s, "--shard", k, "--out", "refine",
-            ],
-        );
+        evaluate(&d, &refine_s, k, "refine");
     }
     ok(
         &d,
@@ -248,18 +218,7 @@ fn a_killed_and_resumed_sharded_explore_merges_byte_identical_to_one_process() {
     let other = with(&["explore", "--plan", "other.jsonl", "--fit-dt", "0.02"]);
     ok(&d, &args(&other));
     copy_dir(&d.join("grid"), &d.join("mixed"), |_| true);
-    ok(
-        &d,
-        &[
-            "evaluate",
-            "--plan",
-            "other.jsonl",
-            "--shard",
-            "7/7",
-            "--out",
-            "mixed",
-        ],
-    );
+    evaluate(&d, "other.jsonl", "7/7", "mixed");
     refused(
         &d,
         &["explore", "--merge", "mixed", "--out", "x"],
@@ -410,18 +369,7 @@ fn sharded_sensitivity_analyses_merge_byte_identical_to_one_process() {
     ok(&d, &["sensitivity", "--out", "one"]);
     ok(&d, &["sensitivity", "--plan", "oat.jsonl"]);
     for k in ["2/3", "3/3", "1/3"] {
-        ok(
-            &d,
-            &[
-                "evaluate",
-                "--plan",
-                "oat.jsonl",
-                "--shard",
-                k,
-                "--out",
-                "oat",
-            ],
-        );
+        evaluate(&d, "oat.jsonl", k, "oat");
     }
     ok(&d, &["sensitivity", "--merge", "oat", "--out", "merged"]);
     let table = |p: &Path| -> String {
@@ -459,18 +407,7 @@ fn sharded_sensitivity_analyses_merge_byte_identical_to_one_process() {
         ],
     );
     for k in ["4/4", "2/4", "1/4", "3/4"] {
-        ok(
-            &d,
-            &[
-                "evaluate",
-                "--plan",
-                "sobol.jsonl",
-                "--shard",
-                k,
-                "--out",
-                "sobol",
-            ],
-        );
+        evaluate(&d, "sobol.jsonl", k, "sobol");
     }
     // explore's merge does not take sensitivity shards
     refused(

@@ -62,15 +62,7 @@ pub(super) fn explore(
         let params = load_params(common.params.as_deref())?;
         let options = explore::SweepOptions::new(&grid, &budget, refine);
         let p = explore::grid_plan(&options, &sweep::hash_of(&params)?)?;
-        p.write(file)?;
-        println!(
-            "wrote {}: {} settings (plan {}); run its shards with `arm26 evaluate --plan {} --shard K/N --out DIR`, then `arm26 explore --merge DIR`",
-            file.display(),
-            p.items.len(),
-            p.header.hash,
-            file.display()
-        );
-        return Ok(());
+        return write_plan(&p, file, "settings", "explore");
     }
     let run = begin_run(common)?;
     let (fmu, params) = load(common, run.path())?;
@@ -141,6 +133,29 @@ fn finish_explore(
     if write {
         write_parameter_file(common, &text)?;
     }
+    Ok(())
+}
+
+/// Writes a sweep's plan to `file` and says how to run it (`what`: what its settings are;
+/// `command`: the command that merges its shards).
+fn write_plan<O, I>(
+    p: &arm26::master::calibration::sweep::Plan<O, I>,
+    file: &Path,
+    what: &str,
+    command: &str,
+) -> Result<(), String>
+where
+    O: serde::Serialize + serde::de::DeserializeOwned + Clone,
+    I: arm26::master::calibration::sweep::Item,
+{
+    p.write(file)?;
+    println!(
+        "wrote {}: {} {what} (plan {}); run its shards with `arm26 evaluate --plan {} --shard K/N --out DIR`, then `arm26 {command} --merge DIR`",
+        file.display(),
+        p.items.len(),
+        p.header.hash,
+        file.display()
+    );
     Ok(())
 }
 
@@ -627,15 +642,7 @@ pub(super) fn sensitivity(common: &Common, plan: Option<&Path>) -> Result<(), St
     if let Some(file) = plan {
         let params = load_params(common.params.as_deref())?;
         let p = sensitivity::oat_plan(&params)?;
-        p.write(file)?;
-        println!(
-            "wrote {}: {} settings (plan {}); run its shards with `arm26 evaluate --plan {} --shard K/N --out DIR`, then `arm26 sensitivity --merge DIR`",
-            file.display(),
-            p.items.len(),
-            p.header.hash,
-            file.display()
-        );
-        return Ok(());
+        return write_plan(&p, file, "settings", "sensitivity");
     }
     let run = begin_run(common)?;
     let (fmu, params) = load(common, run.path())?;
@@ -655,15 +662,7 @@ pub(super) fn sensitivity_sobol(
         let params = load_params(common.params.as_deref())?;
         let options = global::SobolOptions::new(&params, samples)?;
         let p = global::plan(&options, &sweep::hash_of(&params)?)?;
-        p.write(file)?;
-        println!(
-            "wrote {}: {} evaluations (plan {}); run its shards with `arm26 evaluate --plan {} --shard K/N --out DIR`, then `arm26 sensitivity --merge DIR`",
-            file.display(),
-            p.items.len(),
-            p.header.hash,
-            file.display()
-        );
-        return Ok(());
+        return write_plan(&p, file, "evaluations", "sensitivity");
     }
     let run = begin_run(common)?;
     let (fmu, params) = load(common, run.path())?;
