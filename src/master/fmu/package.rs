@@ -13,10 +13,11 @@
 //! The multi-platform FMUs ([`Platform`], [`CrossBuild`], [`write_fmu_platforms`]):
 //! binaries for `linux64` (x86_64, glibc 2.17), `win64`, `darwin64` (one universal
 //! x86_64 + arm64 dylib) and `aarch64-linux` (glibc 2.17), cross-built from an x86_64
-//! Linux machine with `cargo zigbuild` (Linux and macOS) and the mingw-w64 linker
-//! (Windows). FMI 2.0 standardizes only `win32`/`win64`/`linux32`/`linux64`/`darwin32`/
-//! `darwin64` (32/64 meaning x86/x86_64); FMI 2.0.5 says any other platform uses the
-//! FMI 3.0 platform tuple, hence `binaries/aarch64-linux`. (fmpy 0.3.32 loads an FMI 2.0
+//! Linux machine with `cargo zigbuild` (Linux), the mingw-w64 linker (Windows) and
+//! rustc's own `rust-lld` as ld64 against zig's `libSystem.tbd` (macOS: see
+//! [`CrossBuild::build`]). FMI 2.0 standardizes only `win32`/`win64`/`linux32`/
+//! `linux64`/`darwin32`/`darwin64` (32/64 meaning x86/x86_64); FMI 2.0.5 says any other
+//! platform uses the FMI 3.0 platform tuple, hence `binaries/aarch64-linux`. (fmpy 0.3.32 loads an FMI 2.0
 //! binary from `binaries/linux64` on ARM Linux too; an importer there that does so needs
 //! the library path given, e.g. `FMU2Slave(libraryPath=...)`.)
 //!
@@ -175,9 +176,9 @@ pub enum Platform {
     Linux64,
     /// `binaries/win64`: x86_64 Windows (`cargo build` with the mingw-w64 linker).
     Win64,
-    /// `binaries/darwin64`: one universal (x86_64 + arm64) macOS dylib (`cargo zigbuild
-    /// --target universal2-apple-darwin`, with fat LTO: see [`CrossBuild::build`]); FMI
-    /// 2.0 importers load `darwin64` on both.
+    /// `binaries/darwin64`: one universal (x86_64 + arm64) macOS dylib, each architecture
+    /// linked by `rust-lld` as ld64 (see [`CrossBuild::build`]) and merged here
+    /// ([`universal_macho`]); FMI 2.0 importers load `darwin64` on both.
     Darwin64,
     /// `binaries/aarch64-linux`: 64-bit ARM Linux, glibc 2.17 (`cargo zigbuild`); the FMI
     /// 3.0 platform tuple, which FMI 2.0.5 prescribes for platforms FMI 2.0 does not name.
@@ -227,7 +228,9 @@ impl Platform {
         )
     }
 
-    /// The `--target` handed to cargo (with `cargo zigbuild`'s glibc suffix on Linux).
+    /// The `--target` handed to cargo (with `cargo zigbuild`'s glibc suffix on Linux;
+    /// darwin64 builds each of [`Platform::rust_targets`] and names the merged file's
+    /// folder `universal2-apple-darwin`, as cargo-zigbuild does).
     pub fn cargo_target(self) -> &'static str {
         match self {
             Platform::Linux64 => "x86_64-unknown-linux-gnu.2.17",
@@ -247,7 +250,9 @@ impl Platform {
         }
     }
 
-    /// Whether the build goes through `cargo zigbuild` (else plain `cargo build`).
+    /// Whether the build goes through cargo-zigbuild (else plain `cargo build`): `cargo
+    /// zigbuild`, or `cargo-zigbuild rustc` for darwin64 (zig compiles the build
+    /// scripts' C, `rust-lld` links: see [`CrossBuild::build`]).
     pub fn uses_zig(self) -> bool {
         self != Platform::Win64
     }
@@ -393,16 +398,18 @@ impl CrossBuild {
                 }
             }
         }
-        if platforms.iter().any(|p| p.uses_zig()) {
-            if !runs(
+        if platforms.iter().any(|p| p.uses_zig())
+            && !runs(
                 std::process::Command::new(&self.cargo)
                     .args(["zigbuild", "--help"])
                     .current_dir(&self.workspace),
-            ) {
-                missing.push(
-                    "cargo-zigbuild (install: cargo install cargo-zigbuild --locked, or pip install cargo-zigbuild into a venv on PATH)".to_owned(),
-                );
-            }
+            )
+        {
+            missing.push(
+                "cargo-zigbuild (install: cargo install cargo-zigbuild --locked, or pip install cargo-zigbuild into a venv on PATH)".to_owned(),
+            );
+        }
+        if platforms.iter().any(|p| p.uses_zig()) {
             let zig_bin = std::env::var("CARGO_ZIGBUILD_ZIG_PATH").unwrap_or_else(|_| "zig".into());
             let python =
                 std::env::var("CARGO_ZIGBUILD_PYTHON_PATH").unwrap_or_else(|_| "python3".into());
@@ -413,6 +420,23 @@ impl CrossBuild {
                     "zig, for cargo zigbuild: neither `zig` on PATH (or CARGO_ZIGBUILD_ZIG_PATH) \
                      nor `python3 -m ziglang` works (install: python3 -m venv /tmp/zig && \
                      /tmp/zig/bin/pip install ziglang, then put /tmp/zig/bin first on PATH)"
+                        .to_owned(),
+                );
+            }
+        }
+        if platforms.contains(&Platform::Darwin64) {
+            // run as itself (`cargo-zigbuild rustc`): `cargo zigbuild` has no `rustc`
+            if on_path("cargo-zigbuild").is_none() {
+                missing.push(
+                    "cargo-zigbuild on PATH, for the darwin64 build (`cargo-zigbuild rustc`)"
+                        .to_owned(),
+                );
+            }
+            let lld = sysroot.as_deref().and_then(rust_lld);
+            if lld.is_none() {
+                missing.push(
+                    "rust-lld, rustc's own lld, for the darwin64 link (it comes with rustup's \
+                     toolchains: lib/rustlib/<host>/bin/rust-lld under `rustc --print sysroot`)"
                         .to_owned(),
                 );
             }
@@ -488,22 +512,26 @@ impl CrossBuild {
         Ok(path)
     }
 
-    /// Builds `what` (release) for `platform`; returns the path of the library built.
-    pub fn build(&self, platform: Platform, what: Cdylib) -> Result<PathBuf, String> {
-        let mut cmd = std::process::Command::new(&self.cargo);
-        cmd.arg(if platform.uses_zig() {
-            "zigbuild"
-        } else {
-            "build"
-        })
-        .args(["--release", "--target", platform.cargo_target()])
-        .arg("--target-dir")
-        .arg(&self.target_dir)
-        // run in the target directory: cargo-zigbuild 0.24.1 (PyPI) left an empty `a.o`
-        // in its current directory; the manifest paths are absolute, and the target
-        // directory is inside the workspace by default, so the cargo configuration found
-        // is the same
-        .current_dir(&self.target_dir);
+    /// The cargo command `subcommand` (`build`, `zigbuild`, `rustc`) of `what` for the
+    /// Rust target `target`, release, in the cross builds' target directory; and the
+    /// library name of `what`.
+    fn cargo_command<'a>(
+        &self,
+        program: &Path,
+        subcommand: &str,
+        target: &str,
+        what: Cdylib<'a>,
+    ) -> Result<(std::process::Command, &'a str), String> {
+        let mut cmd = std::process::Command::new(program);
+        cmd.arg(subcommand)
+            .args(["--release", "--target", target])
+            .arg("--target-dir")
+            .arg(&self.target_dir)
+            // run in the target directory: cargo-zigbuild 0.24.1 (PyPI) left an empty `a.o`
+            // in its current directory; the manifest paths are absolute, and the target
+            // directory is inside the workspace by default, so the cargo configuration found
+            // is the same
+            .current_dir(&self.target_dir);
         std::fs::create_dir_all(&self.target_dir)
             .map_err(|e| format!("cannot create {}: {e}", self.target_dir.display()))?;
         let lib = match what {
@@ -519,43 +547,287 @@ impl CrossBuild {
                 name
             }
         };
+        Ok((cmd, lib))
+    }
+
+    /// Builds `what` (release) for `platform`; returns the path of the library built.
+    ///
+    /// darwin64: each architecture is built by `cargo-zigbuild rustc` (zig compiles the C
+    /// of the build scripts) and linked by rustc's own `rust-lld` as ld64 (`-- -C
+    /// linker=rust-lld -C linker-flavor=ld64.lld`, after zig's linker: the last wins) against
+    /// [`CrossBuild::apple_sdk`], a library folder with zig's `libSystem.tbd`; the two
+    /// dylibs are merged into one universal file ([`universal_macho`]). Not zig's Mach-O
+    /// linker (0.17.1), which drops rustc's `-exported_symbols_list` and exports what it
+    /// synthesizes (`__mh_dylib_header`, `___dso_handle`): lld honours the list, so the
+    /// dylib exports the 34 fmi2 functions and nothing else, as Apple's ld would, and
+    /// signs the arm64 image ad hoc as Apple's ld does.
+    pub fn build(&self, platform: Platform, what: Cdylib) -> Result<PathBuf, String> {
         if platform == Platform::Darwin64 {
-            // zig's Mach-O linker (0.17.1) accepts rustc's -exported_symbols_list and
-            // ignores it: the dylib would export every Rust symbol (about 2000). Fat LTO
-            // internalizes all but the exported functions, leaving the 34 fmi2 functions
-            // and the few symbols the linker itself adds.
-            cmd.env("CARGO_PROFILE_RELEASE_LTO", "fat");
+            return self.build_darwin(what);
         }
+        let (mut cmd, lib) = self.cargo_command(
+            &self.cargo,
+            if platform.uses_zig() {
+                "zigbuild"
+            } else {
+                "build"
+            },
+            platform.cargo_target(),
+            what,
+        )?;
         if platform == Platform::Win64 {
             cmd.env(
                 "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER",
                 self.mingw_linker(),
             );
         }
-        let status = cmd
-            .status()
-            .map_err(|e| format!("cannot run {}: {e}", self.cargo.display()))?;
-        if !status.success() {
-            return Err(format!(
-                "the {} build of {lib} failed ({status}): {cmd:?}",
-                platform.folder()
-            ));
-        }
-        let file = self
-            .target_dir
-            .join(platform.output_triple())
-            .join("release")
-            .join(platform.library_file(lib));
-        if file.is_file() {
-            Ok(file)
+        run_build(&mut cmd, platform.folder(), lib)?;
+        self.built_file(
+            platform.output_triple(),
+            &platform.library_file(lib),
+            platform,
+            lib,
+        )
+    }
+
+    /// `<target dir>/<triple>/release/<file>`, if the build left it.
+    fn built_file(
+        &self,
+        triple: &str,
+        file: &str,
+        platform: Platform,
+        lib: &str,
+    ) -> Result<PathBuf, String> {
+        let path = self.target_dir.join(triple).join("release").join(file);
+        if path.is_file() {
+            Ok(path)
         } else {
             Err(format!(
                 "the {} build of {lib} left no {}",
                 platform.folder(),
-                file.display()
+                path.display()
             ))
         }
     }
+
+    /// The darwin64 build of [`CrossBuild::build`].
+    fn build_darwin(&self, what: Cdylib) -> Result<PathBuf, String> {
+        let platform = Platform::Darwin64;
+        let sdk = self.apple_sdk()?;
+        // zig cc, run by cc-rs in a build script (whose directory is its package's), leaves
+        // an empty `a.o` there (cargo-zigbuild 0.24.1, zig 0.17.1): removed if it was not
+        // there before
+        let stray = self.workspace.join("a.o");
+        let stray_before = stray.exists();
+        let mut images = Vec::new();
+        let mut lib_name = "";
+        for target in platform.rust_targets() {
+            let (mut cmd, lib) =
+                self.cargo_command(Path::new("cargo-zigbuild"), "rustc", target, what)?;
+            lib_name = lib;
+            let file = platform.library_file(lib);
+            // the flags reach the cdylib's own link only (`rustc`), not the dependencies
+            // (as RUSTFLAGS would, rebuilding them all)
+            cmd.args(["--lib", "--", "-C", "linker=rust-lld"])
+                .args(["-C", "linker-flavor=ld64.lld"])
+                .args(["-C", "link-arg=-install_name"])
+                .arg("-C")
+                .arg(format!("link-arg=@rpath/{file}"))
+                // rustc hands `-syslibroot $SDKROOT` to ld64 (and zig cc finds no headers
+                // there, so it keeps its own)
+                .env("SDKROOT", &sdk);
+            run_build(&mut cmd, platform.folder(), lib)?;
+            let path = self.built_file(target, &file, platform, lib)?;
+            images.push(
+                std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?,
+            );
+        }
+        if !stray_before && std::fs::metadata(&stray).is_ok_and(|m| m.is_file() && m.len() == 0) {
+            let _ = std::fs::remove_file(&stray);
+        }
+        let fat = universal_macho(&images)?;
+        let dir = self
+            .target_dir
+            .join(platform.output_triple())
+            .join("release");
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let out = dir.join(platform.library_file(lib_name));
+        std::fs::write(&out, fat).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+        Ok(out)
+    }
+
+    /// The library folder the darwin64 link takes as its SDK (`<target dir>/apple-sdk`,
+    /// written here): `usr/lib/libSystem.tbd` from zig's (`lib/libc/darwin`), and
+    /// `libc.tbd`, `libm.tbd` the same, as in Apple's SDKs. zig's stub names the arm64
+    /// symbols for `arm64e` (and `arm64e.x1`, which lld does not know): they are
+    /// relabelled `arm64` ([`tbd_for_lld`]), the same symbols of the same libSystem.
+    pub fn apple_sdk(&self) -> Result<PathBuf, String> {
+        std::fs::create_dir_all(&self.target_dir)
+            .map_err(|e| format!("cannot create {}: {e}", self.target_dir.display()))?;
+        let zig_lib = zig_lib_dir(&self.target_dir).ok_or_else(|| {
+            "cannot find zig's lib folder (`zig env`, or `python3 -m ziglang env`): the darwin64 \
+             link takes libSystem.tbd from it"
+                .to_owned()
+        })?;
+        let stub = zig_lib.join("libc/darwin/libSystem.tbd");
+        let text = std::fs::read_to_string(&stub)
+            .map_err(|e| format!("cannot read zig's {}: {e}", stub.display()))?;
+        let sdk = self.target_dir.join("apple-sdk");
+        let lib = sdk.join("usr/lib");
+        // empty: zig cc looks for frameworks there when SDKROOT is set
+        let frameworks = sdk.join("System/Library/Frameworks");
+        for dir in [&lib, &frameworks] {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        }
+        let tbd = tbd_for_lld(&text);
+        for name in ["libSystem.tbd", "libc.tbd", "libm.tbd"] {
+            let path = lib.join(name);
+            if std::fs::read_to_string(&path).ok().as_deref() != Some(tbd.as_str()) {
+                std::fs::write(&path, &tbd)
+                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            }
+        }
+        Ok(sdk)
+    }
+}
+
+/// Runs the build `cmd` of `lib` for the platform folder `folder`.
+fn run_build(cmd: &mut std::process::Command, folder: &str, lib: &str) -> Result<(), String> {
+    let status = cmd
+        .status()
+        .map_err(|e| format!("cannot run {}: {e}", Path::new(cmd.get_program()).display()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "the {folder} build of {lib} failed ({status}): {cmd:?}"
+        ))
+    }
+}
+
+/// `rust-lld` of the toolchain at `sysroot` (`lib/rustlib/<host>/bin/rust-lld`), which
+/// rustc finds itself when told `-C linker=rust-lld`.
+fn rust_lld(sysroot: &Path) -> Option<PathBuf> {
+    std::fs::read_dir(sysroot.join("lib/rustlib"))
+        .ok()?
+        .filter_map(Result::ok)
+        .map(|e| e.path().join("bin/rust-lld"))
+        .find(|p| p.is_file())
+}
+
+/// zig's `lib` folder, from `zig env` (`CARGO_ZIGBUILD_ZIG_PATH`, else `zig` on `PATH`),
+/// else `python3 -m ziglang env` (as cargo-zigbuild finds zig), run in `cwd`; a relative
+/// answer is taken from `cwd`.
+fn zig_lib_dir(cwd: &Path) -> Option<PathBuf> {
+    let zig = std::env::var("CARGO_ZIGBUILD_ZIG_PATH").unwrap_or_else(|_| "zig".into());
+    let python = std::env::var("CARGO_ZIGBUILD_PYTHON_PATH").unwrap_or_else(|_| "python3".into());
+    let mut zig_env = std::process::Command::new(zig);
+    zig_env.arg("env");
+    let mut python_env = std::process::Command::new(python);
+    python_env.args(["-m", "ziglang", "env"]);
+    [zig_env, python_env].into_iter().find_map(|mut cmd| {
+        let out = cmd.current_dir(cwd).output().ok()?;
+        if !out.status.success() {
+            return None;
+        }
+        let dir = PathBuf::from(zig_env_lib_dir(&String::from_utf8_lossy(&out.stdout))?);
+        let dir = if dir.is_absolute() {
+            dir
+        } else {
+            cwd.join(dir)
+        };
+        dir.join("libc/darwin/libSystem.tbd")
+            .is_file()
+            .then_some(dir)
+    })
+}
+
+/// The `lib_dir` of `zig env`'s output: ZON (`.lib_dir = "..."`, zig 0.14 on) or JSON
+/// (`"lib_dir": "..."`, before).
+fn zig_env_lib_dir(text: &str) -> Option<String> {
+    let rest = &text[text.find("lib_dir")? + "lib_dir".len()..];
+    // past the key's closing quote (JSON), the `:` or `=` and the blanks
+    let rest = rest.strip_prefix('"').unwrap_or(rest);
+    let rest = rest.trim_start_matches(|c: char| c == ':' || c == '=' || c.is_whitespace());
+    let value = rest.strip_prefix('"')?;
+    Some(value[..value.find('"')?].replace("\\\\", "\\"))
+}
+
+/// zig's `libSystem.tbd` for lld: in every `targets: [ ... ]` list, `arm64e-<os>` becomes
+/// `arm64-<os>` (zig's stub lists most symbols for `arm64e` only) and `arm64e.x1-<os>`,
+/// an architecture lld's TAPI reader refuses, is dropped; each target once.
+pub fn tbd_for_lld(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find("targets:") {
+        let after = at + "targets:".len();
+        out.push_str(&rest[..after]);
+        rest = &rest[after..];
+        let open = rest.find('[');
+        let close = rest.find(']');
+        let (Some(open), Some(close)) = (open, close) else {
+            break;
+        };
+        if open > close || !rest[..open].trim().is_empty() {
+            continue;
+        }
+        let mut targets: Vec<String> = Vec::new();
+        for t in rest[open + 1..close].split(',').map(str::trim) {
+            if t.is_empty() || t.starts_with("arm64e.") {
+                continue;
+            }
+            let t = t
+                .strip_prefix("arm64e-")
+                .map_or_else(|| t.to_owned(), |os| format!("arm64-{os}"));
+            if !targets.contains(&t) {
+                targets.push(t);
+            }
+        }
+        out.push_str(&rest[..open]);
+        out.push_str("[ ");
+        out.push_str(&targets.join(", "));
+        out.push_str(" ]");
+        rest = &rest[close + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// One universal (fat) Mach-O file of the 64-bit little-endian images `images`, as `lipo
+/// -create` writes it: the big-endian `fat_header`, one `fat_arch` per image (its CPU type
+/// and subtype from its header) and each image at a 16 KiB boundary (2^14, the arm64
+/// page; x86_64 needs 4 KiB). Two images of the same CPU type are refused.
+pub fn universal_macho(images: &[Vec<u8>]) -> Result<Vec<u8>, String> {
+    const ALIGN: u32 = 14;
+    let mut out = Vec::new();
+    out.extend_from_slice(&0xcafe_babe_u32.to_be_bytes());
+    out.extend_from_slice(&(images.len() as u32).to_be_bytes());
+    let mut offset = (8 + 20 * images.len()).next_multiple_of(1 << ALIGN);
+    let mut cpus = Vec::new();
+    for image in images {
+        if image.len() < 32 || image[..4] != 0xfeed_facf_u32.to_le_bytes() {
+            return Err("not a 64-bit little-endian Mach-O image".into());
+        }
+        let cpu = u32::from_le_bytes(image[4..8].try_into().expect("4 bytes"));
+        let subtype = u32::from_le_bytes(image[8..12].try_into().expect("4 bytes"));
+        if cpus.contains(&cpu) {
+            return Err(format!("two images of CPU type {cpu:#x}"));
+        }
+        cpus.push(cpu);
+        let size = u32::try_from(image.len()).map_err(|_| "image over 4 GiB".to_owned())?;
+        let at = u32::try_from(offset).map_err(|_| "file over 4 GiB".to_owned())?;
+        for v in [cpu, subtype, at, size, ALIGN] {
+            out.extend_from_slice(&v.to_be_bytes());
+        }
+        offset = (offset + image.len()).next_multiple_of(1 << ALIGN);
+    }
+    for image in images {
+        out.resize(out.len().next_multiple_of(1 << ALIGN), 0);
+        out.extend_from_slice(image);
+    }
+    Ok(out)
 }
 
 /// Writes the FMU `out`: `files` (name, bytes: the model description, documentation, ...)
@@ -745,5 +1017,53 @@ mod tests {
         for p in Platform::ALL {
             assert_eq!(Platform::from_folder(p.folder()), Some(p));
         }
+    }
+
+    #[test]
+    fn zig_stub_relabelled_for_lld() {
+        let zig = "--- !tapi-tbd\ntargets:         [ x86_64-macos, arm64e-macos, arm64e.x1-macos,\n                   arm64-macos, arm64e-maccatalyst ]\ninstall-name: '/usr/lib/libSystem.B.dylib'\nexports:\n  - targets: [ arm64e-macos ]\n    symbols: [ _malloc, '$ld$hide$os10.10$_x' ]\n...\n";
+        assert_eq!(
+            tbd_for_lld(zig),
+            "--- !tapi-tbd\ntargets:         [ x86_64-macos, arm64-macos, arm64-maccatalyst ]\ninstall-name: '/usr/lib/libSystem.B.dylib'\nexports:\n  - targets: [ arm64-macos ]\n    symbols: [ _malloc, '$ld$hide$os10.10$_x' ]\n...\n"
+        );
+        assert_eq!(tbd_for_lld("no lists"), "no lists");
+    }
+
+    #[test]
+    fn zig_env_names_its_lib_folder() {
+        let zon = ".{\n    .zig_exe = \"/z/zig\",\n    .lib_dir = \"z/lib\",\n    .std_dir = \"z/lib/std\",\n}";
+        assert_eq!(zig_env_lib_dir(zon).as_deref(), Some("z/lib"));
+        let json = "{\n \"zig_exe\": \"/z/zig\",\n \"lib_dir\": \"/z/lib\",\n \"std_dir\": \"/z/lib/std\"\n}";
+        assert_eq!(zig_env_lib_dir(json).as_deref(), Some("/z/lib"));
+        assert_eq!(zig_env_lib_dir("nothing"), None);
+    }
+
+    #[test]
+    fn universal_file_of_two_images() {
+        let image = |cpu: u32, len: usize| {
+            let mut b = vec![0u8; len];
+            b[..4].copy_from_slice(&0xfeed_facf_u32.to_le_bytes());
+            b[4..8].copy_from_slice(&cpu.to_le_bytes());
+            b[8..12].copy_from_slice(&3u32.to_le_bytes());
+            b[len - 1] = 0xee;
+            b
+        };
+        let (x86, arm) = (image(0x0100_0007, 20_000), image(0x0100_000c, 100));
+        let fat = universal_macho(&[x86.clone(), arm.clone()]).expect("fat");
+        let be = |at: usize| u32::from_be_bytes(fat[at..at + 4].try_into().expect("4"));
+        assert_eq!((be(0), be(4)), (0xcafe_babe, 2));
+        // {cputype, cpusubtype, offset, size, align}
+        assert_eq!(
+            [be(8), be(12), be(16), be(20), be(24)],
+            [0x0100_0007, 3, 16384, 20_000, 14]
+        );
+        assert_eq!(
+            [be(28), be(32), be(36), be(40), be(44)],
+            [0x0100_000c, 3, 49152, 100, 14]
+        );
+        assert_eq!(&fat[16384..36384], &x86[..]);
+        assert_eq!(&fat[49152..], &arm[..]);
+        assert!(universal_macho(&[x86.clone(), x86]).is_err());
+        assert!(universal_macho(&[vec![0; 40]]).is_err());
     }
 }
