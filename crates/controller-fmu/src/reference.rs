@@ -269,8 +269,20 @@ pub fn resources_dir(uri: Option<&str>) -> Result<PathBuf, String> {
         }
     }
     String::from_utf8(bytes)
-        .map(PathBuf::from)
+        .map(|p| PathBuf::from(drive_path(p, cfg!(windows))))
         .map_err(|_| format!("fmuResourceLocation \"{uri}\" does not decode to UTF-8"))
+}
+
+/// The path of a file URI's path part on Windows (`windows`): `/C:/a/b` (of
+/// `file:///C:/a/b`, as importers there write it) is `C:/a/b`, not a folder `C:` under the
+/// current drive's root; elsewhere, and without a drive letter, `path` unchanged.
+fn drive_path(path: String, windows: bool) -> String {
+    let b = path.as_bytes();
+    if windows && b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && b[2] == b':' {
+        path[1..].to_owned()
+    } else {
+        path
+    }
 }
 
 #[cfg(test)]
@@ -420,5 +432,10 @@ mod tests {
         assert!(p("http://example.org/r").is_err());
         assert!(p("file://host/r").is_err());
         assert!(resources_dir(None).unwrap_err().contains("NULL"));
+        // a drive letter on Windows (the URI file:///C:/a/b%20c)
+        assert_eq!(drive_path("/C:/a/b c".into(), true), "C:/a/b c");
+        assert_eq!(drive_path("/C:/a".into(), false), "/C:/a");
+        assert_eq!(drive_path("/a/b".into(), true), "/a/b");
+        assert_eq!(drive_path("/".into(), true), "/");
     }
 }
