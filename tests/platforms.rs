@@ -1,9 +1,9 @@
-//! The multi-platform FMUs: `Arm26.fmu` and `Exoskeleton.fmu` with binaries for
-//! `linux64` (glibc 2.17), `win64`, `darwin64` (universal x86_64 + arm64) and
-//! `aarch64-linux` (glibc 2.17), as `arm26-fmu --all-platforms [--exoskeleton]` packages
-//! them.
+//! The multi-platform FMUs: `Arm26.fmu`, `Controller.fmu` and `Exoskeleton.fmu` with
+//! binaries for `linux64` (glibc 2.17), `win64`, `darwin64` (universal x86_64 + arm64)
+//! and `aarch64-linux` (glibc 2.17), as `arm26-fmu --all-platforms [--controller |
+//! --exoskeleton]` packages them.
 //!
-//! `.ci/platforms` installs the cross tools, packages both FMUs into a folder and runs
+//! `.ci/platforms` installs the cross tools, packages the three FMUs into a folder and runs
 //! these tests with `ARM26_PLATFORM_FMUS=<that folder>` and `ARM26_PLATFORM_VENV=<a venv
 //! with fmpy and fmutool>`. Without `ARM26_PLATFORM_FMUS` every test here says so and
 //! passes (a plain `cargo test` needs no cross tools); with it, a missing binary, tool or
@@ -12,16 +12,20 @@
 //! - linux64: the highest GLIBC symbol version (`objdump -T`) is at most 2.17, only
 //!   system libraries are needed, exactly the 34 fmi2 functions are exported, and
 //!   `examples/c/reference_flexion.c` runs against the packaged `Arm26.so`;
-//! - win64: the same C program built with `x86_64-w64-mingw32-gcc` against the DLL runs
+//!   (and, for the Controller, `tests/platforms/controller_run.c` on fixed inputs with
+//!   the reflex on, against the packaged `Controller.so` and its `resources/`);
+//! - win64: the same C programs built with `x86_64-w64-mingw32-gcc` against the DLLs run
 //!   under Wine (with the test-only `ProcessPrng` shim of `tests/platforms/processprng.c`)
-//!   and agrees with the linux64 run to 1e-12 rad; the DLLs import system DLLs only;
-//! - aarch64-linux: the C program built with `aarch64-linux-gnu-gcc` runs under
-//!   `qemu-aarch64` and agrees with linux64 to 1e-12 rad;
+//!   and agree with the linux64 runs to 1e-12 (rad; stimulation); the DLLs import system
+//!   DLLs only and export exactly the 34 fmi2 functions;
+//! - aarch64-linux: the C programs built with `aarch64-linux-gnu-gcc` run under
+//!   `qemu-aarch64` and agree with linux64 to 1e-12;
 //! - darwin64 (cannot run here): the Mach-O file, parsed here, is a universal binary of
-//!   x86_64 and arm64, each exporting the 34 `_fmi2` functions (and, as zig's linker
-//!   adds them, at most a handful of other symbols) and linking only system libraries;
-//! - `fmpy validate` and `fmutool -check -summary` accept both FMUs, and fmutool lists
-//!   the platforms.
+//!   x86_64 and arm64, each exporting exactly the 34 `_fmi2` functions (export trie and
+//!   symbol table) and linking only system libraries; the arm64 image's ad-hoc code
+//!   signature (which macOS on arm64 requires) hashes the file as it is;
+//! - `fmpy validate` and `fmutool -check -summary` accept the three FMUs, and fmutool
+//!   lists the platforms.
 
 mod common;
 use std::collections::{BTreeMap, BTreeSet};
@@ -29,13 +33,14 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-/// The folder holding the multi-platform `Arm26.fmu` and `Exoskeleton.fmu`.
+/// The folder holding the multi-platform `Arm26.fmu`, `Controller.fmu` and
+/// `Exoskeleton.fmu`.
 const FMUS_ENV: &str = "ARM26_PLATFORM_FMUS";
 /// The venv with `fmpy` and `fmutool`.
 const VENV_ENV: &str = "ARM26_PLATFORM_VENV";
 
 /// The FMUs and their model identifiers.
-const MODELS: [&str; 2] = ["Arm26", "Exoskeleton"];
+const MODELS: [&str; 3] = ["Arm26", "Controller", "Exoskeleton"];
 
 use common::FMI2_FUNCTIONS;
 
@@ -55,7 +60,8 @@ fn fmus_dir() -> Option<PathBuf> {
 
 /// The entries of the FMU of `model`, read once.
 fn fmu(model: &str) -> &'static BTreeMap<String, Vec<u8>> {
-    static FMUS: [OnceLock<BTreeMap<String, Vec<u8>>>; 2] = [OnceLock::new(), OnceLock::new()];
+    static FMUS: [OnceLock<BTreeMap<String, Vec<u8>>>; 3] =
+        [OnceLock::new(), OnceLock::new(), OnceLock::new()];
     let i = MODELS
         .iter()
         .position(|m| *m == model)
@@ -385,20 +391,43 @@ fn win64_dlls_import_system_dlls_only_and_export_the_fmi2_functions() {
     }
 }
 
+/// Builds the test-only `bcryptprimitives.dll` into `dir`: Wine 8 has no `ProcessPrng`,
+/// which Rust's std imports.
+fn processprng_shim(dir: &Path) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    run(Command::new("x86_64-w64-mingw32-gcc")
+        .args(["-shared", "-O2", "-o"])
+        .arg(dir.join("bcryptprimitives.dll"))
+        .arg(root.join("tests/platforms/processprng.c"))
+        .arg("-ladvapi32"));
+}
+
+/// Runs the Windows program `exe` with `args` under Wine in `dir` (one Wine prefix for
+/// all runs, `target/platforms-tests/wineprefix`, one run at a time); returns stdout.
+fn wine(dir: &Path, exe: &Path, args: &[&str]) -> String {
+    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let prefix = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/platforms-tests/wineprefix");
+    let wine = find_program("wine64", &["/usr/lib/wine/wine64", "/usr/bin/wine"]);
+    let (stdout, _) = run(Command::new(&wine)
+        .arg(exe)
+        .args(args)
+        .current_dir(dir)
+        .env("WINEPREFIX", prefix)
+        .env("WINEDEBUG", "-all")
+        .env("WINEDLLOVERRIDES", "mscoree,mshtml=;bcryptprimitives=n,b")
+        .env_remove("DISPLAY"));
+    stdout
+}
+
 #[test]
 fn win64_runs_the_c_example_under_wine_like_linux64() {
     if fmus_dir().is_none() {
         return;
     }
     let dir = work_dir("win64-c");
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     write(&dir.join("arm26.dll"), binary("Arm26", "win64"));
-    // test only: Wine 8 has no ProcessPrng, which Rust's std imports
-    run(Command::new("x86_64-w64-mingw32-gcc")
-        .args(["-shared", "-O2", "-o"])
-        .arg(dir.join("bcryptprimitives.dll"))
-        .arg(root.join("tests/platforms/processprng.c"))
-        .arg("-ladvapi32"));
+    processprng_shim(&dir);
     let exe = dir.join("reference_flexion.exe");
     // mingw-w64's own printf: %.17g printed exactly as glibc does
     run(Command::new("x86_64-w64-mingw32-gcc")
@@ -408,15 +437,7 @@ fn win64_runs_the_c_example_under_wine_like_linux64() {
         .arg("-larm26")
         .arg("-o")
         .arg(&exe));
-    let wine = find_program("wine64", &["/usr/lib/wine/wine64", "/usr/bin/wine"]);
-    let (stdout, _) = run(Command::new(&wine)
-        .arg(&exe)
-        .arg("flexion.csv")
-        .current_dir(&dir)
-        .env("WINEPREFIX", dir.join("wineprefix"))
-        .env("WINEDEBUG", "-all")
-        .env("WINEDLLOVERRIDES", "mscoree,mshtml=;bcryptprimitives=n,b")
-        .env_remove("DISPLAY"));
+    let stdout = wine(&dir, &exe, &["flexion.csv"]);
     println!("win64 (wine): {}", stdout.trim());
     compare_with_linux64("win64", &read_rows(&dir.join("flexion.csv")));
 }
@@ -437,13 +458,210 @@ fn aarch64_linux_runs_the_c_example_under_qemu_like_linux64() {
         .arg("-o")
         .arg(&exe));
     let csv = dir.join("flexion.csv");
-    let (stdout, _) = run(Command::new("qemu-aarch64")
-        .args(["-L", "/usr/aarch64-linux-gnu"])
-        .arg(&exe)
-        .arg(&csv)
-        .env_remove("LD_LIBRARY_PATH"));
+    let (stdout, _) = run(qemu(&exe).arg(&csv));
     println!("aarch64-linux (qemu): {}", stdout.trim());
     compare_with_linux64("aarch64-linux", &read_rows(&csv));
+}
+
+/// `qemu-aarch64` running the aarch64 program `exe` (the cross toolchain's libraries).
+fn qemu(exe: &Path) -> Command {
+    let mut cmd = Command::new("qemu-aarch64");
+    cmd.args(["-L", "/usr/aarch64-linux-gnu"])
+        .arg(exe)
+        .env_remove("LD_LIBRARY_PATH");
+    cmd
+}
+
+/// The controller's outputs: 3 x 6 (u, u_open, u_closed per muscle).
+const CONTROLLER_OUTPUTS: usize = 18;
+
+/// The compiler flags of `tests/platforms/controller_run.c`.
+fn controller_c_flags() -> Vec<String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    vec![
+        "-std=c11".into(),
+        "-O2".into(),
+        format!("-I{}", root.join("include/fmi2").display()),
+        root.join("tests/platforms/controller_run.c")
+            .display()
+            .to_string(),
+    ]
+}
+
+/// The GUID of the packaged `Controller.fmu` (its modelDescription.xml).
+fn controller_guid() -> String {
+    let xml = String::from_utf8_lossy(
+        fmu("Controller")
+            .get("modelDescription.xml")
+            .expect("Controller.fmu has a modelDescription.xml"),
+    )
+    .into_owned();
+    let at = xml.find("guid=\"").expect("a guid attribute") + "guid=\"".len();
+    xml[at..at + xml[at..].find('"').expect("end of the guid")].to_owned()
+}
+
+/// Writes `Controller.fmu`'s `resources/` into `dir/resources`; returns that folder.
+fn controller_resources(dir: &Path) -> PathBuf {
+    let resources = dir.join("resources");
+    for (name, bytes) in fmu("Controller") {
+        if let Some(file) = name.strip_prefix("resources/") {
+            if !file.is_empty() && !file.ends_with('/') {
+                let path = resources.join(file);
+                std::fs::create_dir_all(path.parent().expect("a folder")).expect("resources");
+                write(&path, bytes);
+            }
+        }
+    }
+    assert!(
+        resources.join("reference.csv").is_file(),
+        "Controller.fmu has no resources/reference.csv"
+    );
+    resources
+}
+
+/// The rows (time, then the 18 outputs) of a CSV `controller_run` wrote.
+fn read_controller_rows(csv: &Path) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(csv).unwrap_or_else(|e| panic!("{}: {e}", csv.display()));
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.trim()
+                .split(',')
+                .map(|x| {
+                    x.parse()
+                        .unwrap_or_else(|_| panic!("{}: bad row {l:?}", csv.display()))
+                })
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 1000, "{}: 1000 steps expected", csv.display());
+    assert!(rows.iter().all(|r| r.len() == 1 + CONTROLLER_OUTPUTS));
+    rows
+}
+
+/// `controller_run` against the packaged linux64 `Controller.so` (built and run once).
+fn linux64_controller_rows() -> &'static [Vec<f64>] {
+    static ROWS: OnceLock<Vec<Vec<f64>>> = OnceLock::new();
+    ROWS.get_or_init(|| {
+        let dir = work_dir("linux64-controller");
+        write(
+            &dir.join("libcontroller.so"),
+            binary("Controller", "linux64"),
+        );
+        let resources = controller_resources(&dir);
+        let exe = dir.join("controller_run");
+        run(Command::new("cc")
+            .args(controller_c_flags())
+            .arg(format!("-L{}", dir.display()))
+            .arg("-lcontroller")
+            .arg(format!("-Wl,-rpath,{}", dir.display()))
+            .arg("-o")
+            .arg(&exe));
+        let csv = dir.join("controller.csv");
+        let uri = format!("file://{}", resources.display());
+        let (stdout, _) = run(Command::new(&exe)
+            .arg(controller_guid())
+            .arg(&uri)
+            .arg(&csv)
+            .env("LD_LIBRARY_PATH", &dir));
+        println!("Controller linux64: {}", stdout.trim());
+        let rows = read_controller_rows(&csv);
+        // the reflex acted: u_closed is not 0 throughout
+        assert!(
+            rows.iter()
+                .any(|r| r[1 + 2 * 6..].iter().any(|u| u.abs() > 1e-3)),
+            "Controller linux64: the reflex never acted"
+        );
+        rows
+    })
+}
+
+/// Compares the controller's run `rows` on `platform` with linux64: every output at most
+/// 1e-12 apart; prints the difference and whether the runs are bit-identical.
+fn compare_controller_with_linux64(platform: &str, rows: &[Vec<f64>]) {
+    let reference = linux64_controller_rows();
+    let mut max = 0.0f64;
+    let mut differing = 0;
+    for (a, b) in rows.iter().zip(reference) {
+        assert_eq!(a[0], b[0], "Controller {platform}: time column differs");
+        for (x, y) in a[1..].iter().zip(&b[1..]) {
+            max = max.max((x - y).abs());
+        }
+        if a.iter().zip(b).any(|(x, y)| x.to_bits() != y.to_bits()) {
+            differing += 1;
+        }
+    }
+    println!(
+        "Controller {platform} vs linux64: max |du| over the 18 outputs = {max:e}; {}",
+        if differing == 0 {
+            "bit-identical (all 1000 rows, printed with 17 digits)".to_owned()
+        } else {
+            format!("NOT bit-identical: {differing} of 1000 rows differ")
+        }
+    );
+    assert!(
+        max <= 1e-12,
+        "Controller {platform} and linux64 differ by {max:e}"
+    );
+}
+
+#[test]
+fn linux64_runs_the_controller() {
+    if fmus_dir().is_none() {
+        return;
+    }
+    assert_eq!(linux64_controller_rows().len(), 1000);
+}
+
+#[test]
+fn win64_controller_under_wine_like_linux64() {
+    if fmus_dir().is_none() {
+        return;
+    }
+    let dir = work_dir("win64-controller");
+    write(&dir.join("controller.dll"), binary("Controller", "win64"));
+    let resources = controller_resources(&dir);
+    processprng_shim(&dir);
+    let exe = dir.join("controller_run.exe");
+    run(Command::new("x86_64-w64-mingw32-gcc")
+        .arg("-D__USE_MINGW_ANSI_STDIO=1")
+        .args(controller_c_flags())
+        .arg(format!("-L{}", dir.display()))
+        .arg("-lcontroller")
+        .arg("-o")
+        .arg(&exe));
+    // the URI a Windows importer writes: Wine's drive Z: is the root of this file system
+    let uri = format!("file:///Z:{}", resources.display());
+    let stdout = wine(&dir, &exe, &[&controller_guid(), &uri, "controller.csv"]);
+    println!("Controller win64 (wine): {}", stdout.trim());
+    compare_controller_with_linux64("win64", &read_controller_rows(&dir.join("controller.csv")));
+}
+
+#[test]
+fn aarch64_linux_controller_under_qemu_like_linux64() {
+    if fmus_dir().is_none() {
+        return;
+    }
+    let dir = work_dir("aarch64-controller");
+    write(
+        &dir.join("libcontroller.so"),
+        binary("Controller", "aarch64-linux"),
+    );
+    let resources = controller_resources(&dir);
+    let exe = dir.join("controller_run");
+    run(Command::new("aarch64-linux-gnu-gcc")
+        .args(controller_c_flags())
+        .arg(format!("-L{}", dir.display()))
+        .arg("-lcontroller")
+        .arg(format!("-Wl,-rpath,{}", dir.display()))
+        .arg("-o")
+        .arg(&exe));
+    let csv = dir.join("controller.csv");
+    let uri = format!("file://{}", resources.display());
+    let (stdout, _) = run(qemu(&exe).arg(controller_guid()).arg(&uri).arg(&csv));
+    println!("Controller aarch64-linux (qemu): {}", stdout.trim());
+    compare_controller_with_linux64("aarch64-linux", &read_controller_rows(&csv));
 }
 
 /// What one architecture of a Mach-O file says of itself.
@@ -457,6 +675,11 @@ struct MachO {
     symtab_exports: BTreeSet<String>,
     /// The libraries it loads (`LC_LOAD_DYLIB` and kin).
     dylibs: Vec<String>,
+    /// Its own install name (`LC_ID_DYLIB`).
+    install_name: Option<String>,
+    /// What its code signature (`LC_CODE_SIGNATURE`) says, if it has one: checked
+    /// ([`check_code_signature`]).
+    signature: Option<Result<String, String>>,
 }
 
 /// `CPU_TYPE_X86_64`.
@@ -525,6 +748,8 @@ fn parse_macho(b: &[u8]) -> MachO {
         trie_exports: BTreeSet::new(),
         symtab_exports: BTreeSet::new(),
         dylibs: Vec::new(),
+        install_name: None,
+        signature: None,
     };
     for _ in 0..ncmds {
         let (cmd, size) = (le32(b, at), le32(b, at + 4) as usize);
@@ -551,6 +776,13 @@ fn parse_macho(b: &[u8]) -> MachO {
             0xc | 0x8000_0018 | 0x8000_001f | 0x20 | 0x8000_0023 => {
                 m.dylibs.push(c_str(b, at + le32(b, at + 8) as usize));
             }
+            // LC_ID_DYLIB
+            0xd => m.install_name = Some(c_str(b, at + le32(b, at + 8) as usize)),
+            // LC_CODE_SIGNATURE: linkedit_data_command {dataoff, datasize}
+            0x1d => {
+                let (off, len) = (le32(b, at + 8) as usize, le32(b, at + 12) as usize);
+                m.signature = Some(check_code_signature(b, off, len));
+            }
             // LC_DYLD_INFO(_ONLY): export_off, export_size at +40, +44
             0x22 | 0x8000_0022 => {
                 let (off, len) = (le32(b, at + 40) as usize, le32(b, at + 44) as usize);
@@ -570,6 +802,146 @@ fn parse_macho(b: &[u8]) -> MachO {
         at += size;
     }
     m
+}
+
+/// Checks the code signature at `off..off + len` of the Mach-O image `b`: a superblob
+/// whose CodeDirectory (SHA-256) hashes every page of the image up to the signature, as
+/// the bytes are now. Returns the CodeDirectory's flags and identifier, or what is wrong.
+fn check_code_signature(b: &[u8], off: usize, len: usize) -> Result<String, String> {
+    let blob = b
+        .get(off..off + len)
+        .ok_or("the signature is beyond the file")?;
+    if be32(blob, 0) != 0xfade_0cc0 {
+        return Err(format!("superblob magic {:#x}", be32(blob, 0)));
+    }
+    let count = be32(blob, 8) as usize;
+    let cd_at = (0..count)
+        .map(|i| be32(blob, 16 + 8 * i) as usize)
+        .find(|&o| be32(blob, o) == 0xfade_0c02)
+        .ok_or("no CodeDirectory")?;
+    let cd = &blob[cd_at..];
+    let (flags, hash_off, ident_off) = (be32(cd, 12), be32(cd, 16), be32(cd, 20));
+    let (n_code, code_limit) = (be32(cd, 28) as usize, be32(cd, 32) as usize);
+    let (hash_size, hash_type, page_shift) = (cd[36] as usize, cd[37], cd[39]);
+    if hash_type != 2 || hash_size != 32 {
+        return Err(format!(
+            "hash type {hash_type} of {hash_size} bytes, not SHA-256"
+        ));
+    }
+    if code_limit != off {
+        return Err(format!(
+            "the signature covers {code_limit} bytes, the code ends at {off}"
+        ));
+    }
+    let page = 1usize << page_shift;
+    if n_code != code_limit.div_ceil(page) {
+        return Err(format!(
+            "{n_code} page hashes for {code_limit} bytes of {page}-byte pages"
+        ));
+    }
+    for k in 0..n_code {
+        let start = k * page;
+        let want = &cd[hash_off as usize + k * 32..][..32];
+        if sha256(&b[start..code_limit.min(start + page)]) != want {
+            return Err(format!("page {k} of {n_code} does not match its hash"));
+        }
+    }
+    Ok(format!(
+        "CodeDirectory flags {flags:#x}, identifier {:?}, {n_code} pages of {page} bytes hashed \
+         and matching",
+        c_str(cd, ident_off as usize)
+    ))
+}
+
+/// SHA-256 of `data` (FIPS 180-4), for [`check_code_signature`].
+fn sha256(data: &[u8]) -> [u8; 32] {
+    const K: [u32; 64] = [
+        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4,
+        0xab1c5ed5, 0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe,
+        0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f,
+        0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7,
+        0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc,
+        0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85, 0xa2bfe8a1, 0xa81a664b,
+        0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116,
+        0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+        0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7,
+        0xc67178f2,
+    ];
+    let mut h: [u32; 8] = [
+        0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab,
+        0x5be0cd19,
+    ];
+    let mut msg = data.to_vec();
+    msg.push(0x80);
+    while msg.len() % 64 != 56 {
+        msg.push(0);
+    }
+    msg.extend_from_slice(&((data.len() as u64) * 8).to_be_bytes());
+    for block in msg.chunks(64) {
+        let mut w = [0u32; 64];
+        for i in 0..16 {
+            w[i] = u32::from_be_bytes(block[4 * i..4 * i + 4].try_into().expect("4 bytes"));
+        }
+        for i in 16..64 {
+            let s0 = w[i - 15].rotate_right(7) ^ w[i - 15].rotate_right(18) ^ (w[i - 15] >> 3);
+            let s1 = w[i - 2].rotate_right(17) ^ w[i - 2].rotate_right(19) ^ (w[i - 2] >> 10);
+            w[i] = w[i - 16]
+                .wrapping_add(s0)
+                .wrapping_add(w[i - 7])
+                .wrapping_add(s1);
+        }
+        let mut v = h;
+        for i in 0..64 {
+            let s1 = v[4].rotate_right(6) ^ v[4].rotate_right(11) ^ v[4].rotate_right(25);
+            let ch = (v[4] & v[5]) ^ (!v[4] & v[6]);
+            let t1 = v[7]
+                .wrapping_add(s1)
+                .wrapping_add(ch)
+                .wrapping_add(K[i])
+                .wrapping_add(w[i]);
+            let s0 = v[0].rotate_right(2) ^ v[0].rotate_right(13) ^ v[0].rotate_right(22);
+            let maj = (v[0] & v[1]) ^ (v[0] & v[2]) ^ (v[1] & v[2]);
+            let t2 = s0.wrapping_add(maj);
+            v = [
+                t1.wrapping_add(t2),
+                v[0],
+                v[1],
+                v[2],
+                v[3].wrapping_add(t1),
+                v[4],
+                v[5],
+                v[6],
+            ];
+        }
+        for (x, y) in h.iter_mut().zip(v) {
+            *x = x.wrapping_add(y);
+        }
+    }
+    let mut out = [0u8; 32];
+    for (i, x) in h.iter().enumerate() {
+        out[4 * i..4 * i + 4].copy_from_slice(&x.to_be_bytes());
+    }
+    out
+}
+
+#[test]
+fn sha256_of_known_messages() {
+    let hex = |d: [u8; 32]| d.iter().map(|b| format!("{b:02x}")).collect::<String>();
+    assert_eq!(
+        hex(sha256(b"")),
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
+    );
+    assert_eq!(
+        hex(sha256(b"abc")),
+        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+    );
+    // two blocks
+    assert_eq!(
+        hex(sha256(
+            b"abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"
+        )),
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1"
+    );
 }
 
 /// Parses a universal (fat) Mach-O file: one [`MachO`] per architecture.
@@ -614,30 +986,32 @@ fn darwin64_is_universal_with_the_fmi2_exports_and_system_libraries_only() {
                 "x86_64"
             };
             println!("{model} darwin64 {arch}: links {}", m.dylibs.join(", "));
-            // the fmi2 functions exactly; besides them only what zig's linker adds itself
-            // (it ignores rustc's export list: the build uses fat LTO, see
-            // arm26::master::fmu::package::CrossBuild::build), at most a handful
+            // exactly the fmi2 functions: rust-lld honours rustc's export list, and keeps
+            // what it synthesizes (`__mh_dylib_header`, `___dso_handle`) private, as
+            // Apple's ld does
             for (what, exports) in [
                 ("export trie", &m.trie_exports),
                 ("symbol table", &m.symtab_exports),
             ] {
-                let fmi2: BTreeSet<String> = exports
-                    .iter()
-                    .filter(|s| s.starts_with("_fmi2"))
-                    .cloned()
-                    .collect();
-                assert_eq!(fmi2, expected, "{model} {arch}: _fmi2 names in the {what}");
-                let others: Vec<&String> =
-                    exports.iter().filter(|s| !s.starts_with("_fmi2")).collect();
+                let others: Vec<&String> = exports.difference(&expected).collect();
                 println!(
-                    "{model} darwin64 {arch}: {what}: the 34 _fmi2 functions + {} others {others:?}",
+                    "{model} darwin64 {arch}: {what}: {} of the 34 _fmi2 functions, {} other \
+                     symbols {others:?}",
+                    exports.intersection(&expected).count(),
                     others.len()
                 );
-                assert!(
-                    others.len() <= 6,
-                    "{model} {arch}: {} exports besides the fmi2 functions in the {what}: {others:?}",
-                    others.len()
-                );
+                assert_eq!(exports, &expected, "{model} {arch}: the {what}");
+            }
+            println!(
+                "{model} darwin64 {arch}: install name {:?}",
+                m.install_name.as_deref().unwrap_or("none")
+            );
+            match (&m.signature, m.cpu) {
+                (Some(Ok(what)), _) => println!("{model} darwin64 {arch}: code signature: {what}"),
+                (Some(Err(e)), _) => panic!("{model} {arch}: code signature: {e}"),
+                // macOS on arm64 loads no unsigned code
+                (None, CPU_ARM64) => panic!("{model} arm64: no code signature"),
+                (None, _) => println!("{model} darwin64 {arch}: no code signature"),
             }
             assert!(
                 !m.dylibs.is_empty(),
