@@ -589,11 +589,17 @@ fn python(interpreter: &Path, script: &str, args: &[&dyn AsRef<std::ffi::OsStr>]
     }
     let (stdout, stderr) = run_ok_with_stderr(&mut cmd);
     eprint!("{stdout}");
-    // what the tool logged: no error of its own about the FMUs (libcosim's FMI Library
-    // logs "[error] Start attribute is required ..." for a declared `time` variable)
-    let errors: Vec<&str> = stderr
+    // what the tool logged: no error of its own about the FMUs. libcosim logs to stdout
+    // ("[error] [FMI Library: FMI2XML] Start attribute is required ..." for a declared
+    // `time` variable); Python and fmpy to stderr.
+    let errors: Vec<&str> = stdout
         .lines()
-        .filter(|l| l.to_ascii_lowercase().contains("error"))
+        .filter(|l| l.to_ascii_lowercase().contains("[error]"))
+        .chain(
+            stderr
+                .lines()
+                .filter(|l| l.to_ascii_lowercase().contains("error")),
+        )
         .collect();
     assert!(
         errors.is_empty(),
