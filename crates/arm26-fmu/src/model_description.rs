@@ -55,6 +55,7 @@ fn scalar(v: Variable) -> ScalarVariable {
         initial: initial.map(str::to_owned),
         real,
         boolean,
+        string: None,
     }
 }
 

@@ -2,18 +2,15 @@
 //! fingerprint of the description itself (as Arm26's), so it changes whenever the
 //! interface does and the binary always knows the GUID of its own XML.
 //!
-//! The export crate's types are used for everything but the variables: its
-//! `ScalarVariable` has no `<String>` element, so the root and the variables are this
-//! module's (same attributes, same writer settings), with a `String` child for the
-//! `reference` parameter.
+//! The types and the writer are the export crate's (`fmi2_export::description`).
 
 use crate::variables::{self, Causality, Inputs, Params, Slot, Type, Variable};
 use arm26_model::model::N_MUSCLES;
 use fmi2_export::description::{
-    BooleanType, CoSimulation, DefaultExperiment, GuidCell, LogCategories, ModelStructure,
-    RealType, UnitDefinitions, Unknowns,
+    to_xml, BooleanType, CoSimulation, DefaultExperiment, GuidCell, LogCategories,
+    ModelDescription, ModelStructure, ModelVariables, RealType, ScalarVariable, StringType,
+    UnitDefinitions, Unknowns,
 };
-use serde::{Deserialize, Serialize};
 
 /// `generationDateAndTime`: the date of this interface version, a fixed constant (a build
 /// time would change the GUID, a fingerprint of the XML, at every build).
@@ -35,102 +32,6 @@ const CATEGORY_DESCRIPTIONS: [&str; 4] = [
     "debug: instantiation",
 ];
 
-/// Root element (the export crate's `ModelDescription` with [`Variables`]).
-#[derive(Debug, Serialize, Deserialize, PartialEq)]
-#[serde(rename = "fmiModelDescription")]
-pub struct Description {
-    /// "2.0".
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    /// Model name.
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    /// GUID.
-    #[serde(rename = "@guid")]
-    pub guid: String,
-    /// Description.
-    #[serde(rename = "@description", default)]
-    pub description: String,
-    /// Generator.
-    #[serde(rename = "@generationTool", default)]
-    pub generation_tool: String,
-    /// Fixed date of the interface.
-    #[serde(rename = "@generationDateAndTime", default)]
-    pub generation_date_and_time: String,
-    /// "structured".
-    #[serde(rename = "@variableNamingConvention", default)]
-    pub variable_naming_convention: String,
-    /// 0 for CS.
-    #[serde(rename = "@numberOfEventIndicators", default)]
-    pub number_of_event_indicators: u32,
-    /// Capabilities.
-    #[serde(rename = "CoSimulation")]
-    pub co_simulation: CoSimulation,
-    /// Units.
-    #[serde(rename = "UnitDefinitions")]
-    pub unit_definitions: UnitDefinitions,
-    /// Log categories.
-    #[serde(rename = "LogCategories")]
-    pub log_categories: LogCategories,
-    /// Default experiment.
-    #[serde(rename = "DefaultExperiment")]
-    pub default_experiment: DefaultExperiment,
-    /// Variables.
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: Variables,
-    /// Structure.
-    #[serde(rename = "ModelStructure")]
-    pub model_structure: ModelStructure,
-}
-
-/// `<ModelVariables>`.
-#[derive(Debug, Serialize, Deserialize, PartialEq)]
-pub struct Variables {
-    /// Variables in index order.
-    #[serde(rename = "ScalarVariable")]
-    pub variables: Vec<Scalar>,
-}
-
-/// `<ScalarVariable>` (the export crate's, with `<String>`).
-#[derive(Debug, Serialize, Deserialize, PartialEq)]
-pub struct Scalar {
-    /// Name.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// Value reference.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    /// Description.
-    #[serde(rename = "@description", default)]
-    pub description: String,
-    /// Causality.
-    #[serde(rename = "@causality", default)]
-    pub causality: String,
-    /// Variability.
-    #[serde(rename = "@variability", default)]
-    pub variability: String,
-    /// Initial.
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none", default)]
-    pub initial: Option<String>,
-    /// Real type.
-    #[serde(rename = "Real", skip_serializing_if = "Option::is_none", default)]
-    pub real: Option<RealType>,
-    /// Boolean type.
-    #[serde(rename = "Boolean", skip_serializing_if = "Option::is_none", default)]
-    pub boolean: Option<BooleanType>,
-    /// String type.
-    #[serde(rename = "String", skip_serializing_if = "Option::is_none", default)]
-    pub string: Option<StringType>,
-}
-
-/// `<String>`.
-#[derive(Debug, Serialize, Deserialize, PartialEq)]
-pub struct StringType {
-    /// Start.
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
-    pub start: Option<String>,
-}
-
 /// The start value of a Real parameter or input (from the defaults), as fmi2GetReal
 /// would read it from a new instance.
 fn start_real(v: &Variable) -> Option<f64> {
@@ -138,7 +39,7 @@ fn start_real(v: &Variable) -> Option<f64> {
     variables::real_slot(&mut p, &mut i, v).map(|x| *x)
 }
 
-fn scalar(v: Variable) -> Scalar {
+fn scalar(v: Variable) -> ScalarVariable {
     let g = v.group;
     let (causality, variability, initial) = match g.causality {
         Causality::Input => ("input", "continuous", None),
@@ -146,7 +47,7 @@ fn scalar(v: Variable) -> Scalar {
         Causality::Parameter => ("parameter", "fixed", Some("exact")),
     };
     let bound = |b: f64| b.is_finite().then_some(b);
-    let mut s = Scalar {
+    let mut s = ScalarVariable {
         name: v.name(),
         value_reference: v.vr(),
         description: g.about.to_owned(),
@@ -212,8 +113,8 @@ fn unknowns(initial: bool) -> Unknowns {
 }
 
 /// The description with a given GUID.
-pub fn describe(guid: &str) -> Description {
-    Description {
+pub fn describe(guid: &str) -> ModelDescription {
+    ModelDescription {
         fmi_version: "2.0".into(),
         model_name: crate::MODEL_IDENTIFIER.into(),
         guid: guid.into(),
@@ -222,7 +123,7 @@ pub fn describe(guid: &str) -> Description {
             arm26_model::control::triphasic::ONSET
         ),
         generation_tool: format!("arm26 controller-fmu {}", env!("CARGO_PKG_VERSION")),
-        generation_date_and_time: GENERATION_DATE_AND_TIME.into(),
+        generation_date_and_time: Some(GENERATION_DATE_AND_TIME.into()),
         variable_naming_convention: "structured".into(),
         number_of_event_indicators: 0,
         co_simulation: CoSimulation {
@@ -237,7 +138,7 @@ pub fn describe(guid: &str) -> Description {
             tolerance: 1e-6,
             step_size: 0.001,
         },
-        model_variables: Variables {
+        model_variables: ModelVariables {
             variables: variables::table().map(scalar).collect(),
         },
         model_structure: ModelStructure {
@@ -245,15 +146,6 @@ pub fn describe(guid: &str) -> Description {
             initial_unknowns: unknowns(true),
         },
     }
-}
-
-/// The XML text of `d`, indented, without a trailing newline (the export crate's writer
-/// settings).
-pub fn to_xml(d: &Description) -> String {
-    let cfg = serde_xml_rs::SerdeXml::new().emitter(xml::EmitterConfig::new().perform_indent(true));
-    // serialization of these plain structs cannot fail; an empty string fails the drift
-    // test loudly
-    cfg.to_string(d).unwrap_or_default()
 }
 
 /// The GUID of this build's interface (computed once; see `GuidCell` for why it is not

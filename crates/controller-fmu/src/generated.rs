@@ -3,7 +3,7 @@
 //! `ARM26_UPDATE_GENERATED=1` to rewrite it instead (the same variable as Arm26's
 //! generated files: `ARM26_UPDATE_GENERATED=1 cargo test --release -p controller-fmu`).
 
-use crate::description::{describe, model_description_xml, Description};
+use crate::description::{describe, model_description_xml};
 use crate::guid;
 use crate::variables::{count, table, Causality};
 use fmi2_export::description::parse;
@@ -29,10 +29,8 @@ fn committed_model_description_matches_the_variable_table() {
 #[test]
 fn the_description_reads_back_and_declares_no_feedthrough() {
     let text = model_description_xml();
-    let own: Description = serde_xml_rs::from_str(&text).expect("own types");
-    assert_eq!(own, describe(guid()));
-    // the export crate's reader (which skips <String>) agrees on everything else
     let md = parse(&text).expect("parse");
+    assert_eq!(md, describe(guid()));
     assert_eq!(md.guid, guid());
     assert_eq!(md.co_simulation.model_identifier, "Controller");
     assert!(!md.co_simulation.can_handle_variable_communication_step_size);
@@ -95,7 +93,7 @@ fn the_description_reads_back_and_declares_no_feedthrough() {
             assert_eq!(has_start, wants, "{}", x.name);
         }
     }
-    let reference = own
+    let reference = md
         .model_variables
         .variables
         .iter()

@@ -215,6 +215,9 @@ pub struct ScalarVariable {
     /// Boolean type.
     #[serde(rename = "Boolean", skip_serializing_if = "Option::is_none", default)]
     pub boolean: Option<BooleanType>,
+    /// String type.
+    #[serde(rename = "String", skip_serializing_if = "Option::is_none", default)]
+    pub string: Option<StringType>,
 }
 
 /// `<Real>`.
@@ -247,6 +250,14 @@ pub struct BooleanType {
     /// Start.
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
     pub start: Option<bool>,
+}
+
+/// `<String>`.
+#[derive(Debug, Serialize, Deserialize, PartialEq)]
+pub struct StringType {
+    /// Start.
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
+    pub start: Option<String>,
 }
 
 /// `<ModelStructure>`.
@@ -437,6 +448,7 @@ impl ScalarVariable {
                 start,
             }),
             boolean: None,
+            string: None,
         }
     }
 }
